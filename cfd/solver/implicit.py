@@ -244,6 +244,9 @@ class ImplicitOperator:
                 rf = 0.5 * (L1[0] + R1[0])
                 Tf = s.gas.temperature(rf, 0.5 * (L1[4] + R1[4]))
                 mu = s.gas.viscosity(Tf)
+                if s.mu_t is not None:                  # eddy viscosity (turbulence models)
+                    mt = s.mu_t[b][tuple(other)]
+                    mu = mu + 0.5 * (mt[_sl(3, d, 1, n + 2)] + mt[_sl(3, d, 2, n + 3)])
                 dS = np.abs(np.sum(s.dvec[b][d] * S, axis=0))
                 kap = max(4.0 / 3.0, g / s.gas.prandtl) * mu / (s.gas.reynolds * rf) * A * A / dS
                 JL += kap[..., None, None] * eye

@@ -123,6 +123,10 @@ class SteadySolver:
         self.ref = reference
         self.alpha, self.beta = alpha, beta
         self.op = ImplicitOperator(system, control.linear_solver)
+        self.top = None
+        if system.turb is not None:
+            from ..turbulence.implicit import TurbulenceImplicit
+            self.top = TurbulenceImplicit(system, self.op.gpad)
         self.W = None
         self.history = History()
         self.cfl = control.cfl_start
@@ -148,20 +152,29 @@ class SteadySolver:
         return self.sys.to_vector(R), forces
 
     def step(self, Rv):
-        """One implicit step from the current state with residual vector Rv (ncells, 5)."""
+        """One implicit step from the current state with residual vector Rv (ncells, nvar).
+
+        With a turbulence model the step is loosely coupled: the mean flow with the
+        eddy viscosity frozen, then the turbulence equations with the mean flow frozen
+        (:mod:`cfd.turbulence.implicit`), from the same residual."""
         s = self.sys
         lam = s.to_vector([x[None] for x in s.spectral_radius(self.W)])[:, 0]
         U0 = s.conservative(self.W)
+        Rm = Rv[:, :5]
         for attempt in range(self.ctl.max_retries + 1):
             diag = lam / self.cfl
             A = self.op.assemble(self.W, diag)
             if self.ctl.matrix_free:
-                dU, info = self.op.solve_matrix_free(A, -Rv, self._jacobian_product(U0, Rv, diag),
+                dU, info = self.op.solve_matrix_free(A, -Rm, self._jacobian_product(U0, Rv, diag),
                                                      self.ctl.krylov_tol, self.ctl.krylov_iterations)
             else:
-                dU, info = self.op.solve(A, -Rv)
+                dU, info = self.op.solve(A, -Rm)
+            dU = self._limit(U0[:, :5], dU)
+            if self.top is not None:
+                dT = self.top.solve(self.W, diag, -Rv[:, 5:])
+                dU = np.concatenate([dU, self.top.limit(U0[:, 5:], dT)], axis=1)
             Wn = [w.copy() for w in self.W]
-            U = U0 + self._limit(U0, dU)
+            U = U0 + dU
             s.set_conservative(Wn, U)
             bad = check_state(s, Wn)
             if bad is None:
@@ -180,16 +193,20 @@ class SteadySolver:
         forward difference with ``eps = sqrt(eps_mach) (1 + |U0|) / |v|``
         (Knoll & Keyes, J. Comput. Phys. 193 (2004) 357-397, Eq. 12)."""
         s = self.sys
-        un = float(np.sqrt(np.sum(U0 * U0)))
+        un = float(np.sqrt(np.sum(U0[:, :5] ** 2)))
         Wp = [w.copy() for w in self.W]
+
+        nm = 5
 
         def product(v):
             vn = float(np.sqrt(np.sum(v * v)))
             if vn == 0.0:
                 return np.zeros_like(v)
             eps = 1.49e-8 * (1.0 + un) / vn
-            s.set_conservative(Wp, U0 + eps * v)
-            return diag[:, None] * v + (s.to_vector(s.residual(Wp)) - R0) / eps
+            Up = U0.copy()
+            Up[:, :nm] += eps * v                   # mean flow only (turbulence frozen: loose coupling)
+            s.set_conservative(Wp, Up)
+            return diag[:, None] * v + (s.to_vector(s.residual(Wp))[:, :nm] - R0[:, :nm]) / eps
         return product
 
     def _limit(self, U, dU):

@@ -45,7 +45,7 @@ from ..grid.metrics import BlockMetrics
 from ..numerics.reconstruction import LIMITERS, muscl_faces
 from ..numerics.roe import roe_flux
 from ..numerics.viscous import viscous_flux_faces
-from ..numerics.workspace import CHUNK_FACES, Workspace
+from ..numerics.workspace import CHUNK_FACES, Workspace, einsum_into
 from ..physics.gas import PerfectGas, conservative, primitive
 from .exchange import Exchange
 
@@ -156,9 +156,12 @@ class FlowSystem:
     numerics : Numerics
     xp : module
         Array module (numpy, or cupy for a GPU).
+    turbulence : cfd.turbulence.TurbulenceModel, optional
+        RANS model (needs ``numerics.viscous``); its variables follow the mean-flow
+        ones in the state (``nvar = 5 + n``).
     """
 
-    def __init__(self, grid, boundaries, gas: PerfectGas, freestream, numerics=Numerics(), xp=np):
+    def __init__(self, grid, boundaries, gas: PerfectGas, freestream, numerics=Numerics(), xp=np, turbulence=None):
         if numerics.limiter not in LIMITERS:
             raise ValueError(f"limiter {numerics.limiter!r} not in {sorted(LIMITERS)}")
         if numerics.viscous and gas.reynolds <= 0:
@@ -168,8 +171,14 @@ class FlowSystem:
         self.gas = gas
         self.numerics = numerics
         self.limiter = LIMITERS[numerics.limiter]
-        self.freestream = np.asarray(freestream, dtype=float)
-        self.nvar = 5
+        self.freestream = np.asarray(freestream, dtype=float)[:5]
+        self.turb = turbulence
+        if turbulence is not None and not numerics.viscous:
+            raise ValueError(f"turbulence model {turbulence.name!r} needs viscous flow (flow.model = 'navier_stokes')")
+        self.nvar = 5 + (turbulence.n if turbulence is not None else 0)
+        self.w_inf = self.freestream if turbulence is None else np.concatenate(
+            [self.freestream, turbulence.freestream(gas)])
+        self.boundary_specs = tuple(boundaries)
         self.mach_cut = numerics.mach_cutoff * gas.mach
         lf = numerics.linear_entropy_fix
         self.linear_fix = (not numerics.viscous) if lf is None else bool(lf)
@@ -194,6 +203,9 @@ class FlowSystem:
         self._build_face_cache()
         self.offsets = grid.cell_offsets()
         self.ncells = int(self.offsets[-1])
+        self.mu_t = None
+        if turbulence is not None:
+            self._setup_turbulence()
 
     # ------------------------------------------------------------------ setup
     def _make_bcs(self, boundaries):
@@ -337,7 +349,7 @@ class FlowSystem:
     def new_state(self, W_inf=None):
         """Padded primitive arrays filled with the free stream (or W_inf)."""
         xp = self.xp
-        w = self.freestream if W_inf is None else np.asarray(W_inf)
+        w = self.w_inf if W_inf is None else np.asarray(W_inf)
         out = []
         for s in self.pad_shapes:
             W = xp.empty((self.nvar,) + s)
@@ -372,6 +384,8 @@ class FlowSystem:
         self.exchange(W)
         for bc in self.bcs:
             bc.apply(W[bc.patch.block])
+        if self.turb is not None:
+            self.turb.apply_bcs(self, W)
 
     # --------------------------------------------------------------- residual
     def residual(self, W, record=False):
@@ -396,6 +410,9 @@ class FlowSystem:
         num = self.numerics
         visc = num.viscous
         grads = self._gradients(W) if visc else None
+        turb = self.turb is not None
+        if turb:
+            self._turbulence_terms(W, grads)
         out, walls = [], {}
         for b, Wb in enumerate(W):
             m = self.metrics[b]
@@ -415,6 +432,9 @@ class FlowSystem:
                     fs = ch.ha.shape
                     qL, qR = muscl_faces(Wd, 1 + d, self.limiter, xp,
                                          out=(ws.get("qL", (nv,) + fs), ws.get("qR", (nv,) + fs)), work=ws)
+                    if turb:            # turbulence convection first-order upwind (as CFL3D for TMR)
+                        qL[5:] = Wd[lo][5:]
+                        qR[5:] = Wd[hi][5:]
                     vg = None if m.vg is None else m.vg[d][ch.f[1:]]
                     F = roe_flux(qL, qR, ch.S, m.area[d][ch.f[1:]], vg, g, num.entropy_fix, num.low_mach_fix,
                                  xp, self.mach_cut, linear_fix=self.linear_fix, normal=ch.n, half_area=ch.ha,
@@ -423,10 +443,19 @@ class FlowSystem:
                     if visc:
                         ph = self._phi[b][ch.w]
                         G = grads[b][(slice(None), *ch.w)]
+                        mtf = None
+                        if turb:
+                            self._mflux[b][d][ch.f[1:]] = F[0]
+                            mt = self.mu_t[b][ch.w[1:]]
+                            mtf = ws.get("mut_f", fs)
+                            xp.add(mt[lo[1:]], mt[hi[1:]], out=mtf)
+                            mtf *= 0.5
                         Fv = viscous_flux_faces(Wd[lo], Wd[hi], ph[lo], ph[hi], G[(slice(None), *lo)],
                                                 G[(slice(None), *hi)], ch.S, ch.d, ch.d_s, ch.d_inv, self.gas,
-                                                None, xp, out=ws.get("Fv", (5,) + fs), work=ws)
+                                                mtf, xp, out=ws.get("Fv", (5,) + fs), work=ws)
                         F[1:5] -= Fv[1:]                # Fv[0] = 0
+                        if turb:
+                            F[5:] -= self._turbulence_diffusion(b, d, ch, Wd, lo, hi, ws)
                     Rc = R[ch.r]                            # net outflow: F(p + 1/2) - F(p - 1/2)
                     if d == 0:                              # the i-chunks cover every cell once
                         xp.subtract(F[_sl(4, 1, 1, None)], F[_sl(4, 1, 0, -1)], out=Rc)
@@ -447,6 +476,10 @@ class FlowSystem:
                     pf = sgn * Fc - self.gas.p_inf * S_out
                     vf = -sgn * Fvall[fi][1:4] if visc else xp.zeros_like(pf)
                     walls[k] = (pf, vf)
+            if turb:                                        # R -= V s (sources per unit volume)
+                R[5:] -= self._tsrc[b] * m.volume
+                if self._tE[b] is not None:                 # R -= E sum_f (grad phi)_f . S / Re
+                    R[5:] -= self._tE[b] * self._tlap[b]
             out.append(R)
         return (out, walls) if record else out
 
@@ -547,7 +580,114 @@ class FlowSystem:
                 lam = lam + xp.abs(xp.sum(w[1:4] * s, axis=0)) + c * a
                 if self.numerics.viscous:
                     mu = self.gas.viscosity(self.gas.temperature(w[0], w[4]), xp)
+                    if self.mu_t is not None:
+                        mu = mu + self.mu_t[b][2:-2, 2:-2, 2:-2]
                     kv = max(4.0 / 3.0, g / self.gas.prandtl) * mu / (self.gas.reynolds * w[0])
                     lam = lam + kv * a * a / m.volume
             out.append(lam)
         return out
+
+    # ------------------------------------------------------------ turbulence
+    def _setup_turbulence(self):
+        """Wall distance, first-cell wall distances per wall patch and the persistent
+        turbulence buffers (padded eddy viscosity, diffusivities and gradients; face
+        mass fluxes for the implicit turbulence operator)."""
+        from ..turbulence.wall_distance import wall_distance
+        xp = self.xp
+        walls = [(s.block, s.face, s.range1, s.range2) for s in self.boundary_specs if s.type == "adiabatic_wall"]
+        if walls:
+            self.wall_d = [xp.asarray(d) for d in wall_distance(self.grid, walls)]
+        else:
+            self.wall_d = [xp.full(c, 1e10) for c in self.cell_shapes]
+        self.wall_first_distance = {}
+        for bc in self.bcs:
+            if bc.name == "adiabatic_wall":
+                dp = xp.zeros(self.pad_shapes[bc.patch.block])
+                dp[2:-2, 2:-2, 2:-2] = self.wall_d[bc.patch.block]
+                self.wall_first_distance[id(bc)] = dp[bc.ii[0][1:]]
+        n = self.turb.n
+        self.mu_t = [xp.zeros(s) for s in self.pad_shapes]
+        self._tD = [xp.zeros((n,) + s) for s in self.pad_shapes]
+        self._tgrad = [xp.zeros((n, 3) + s) for s in self.pad_shapes]
+        self._tsrc = [None] * len(self.pad_shapes)
+        self._tjac = [None] * len(self.pad_shapes)
+        self._tE = [None] * len(self.pad_shapes)
+        self._tfields = [None] * len(self.pad_shapes)
+        self._tlap = [None] * len(self.pad_shapes)
+        self._mflux = [[xp.zeros(m.S[d].shape[1:]) for d in range(3)] for m in self.metrics]
+
+    def _turbulence_terms(self, W, grads):
+        """Per block: gradients of the turbulence variables (Green-Gauss), the model's
+        eddy viscosity, diffusivities and sources; then the ghost values of mu_t
+        (antisymmetric at no-slip walls: zero on the wall face), of the diffusivities
+        and of the gradients (copied), and the block-interface exchange."""
+        from ..numerics.viscous import green_gauss
+        from ..turbulence.base import BlockFields
+        xp = self.xp
+        n = self.turb.n
+        inner = (slice(2, -2),) * 3
+        for b, Wb in enumerate(W):
+            m = self.metrics[b]
+            G = green_gauss(xp.concatenate([Wb[5:], Wb[0:1]]), m.S, m.volume, xp)
+            w = Wb[(slice(None), *inner)]
+            mu = self.gas.viscosity(self.gas.temperature(w[0], w[4]), xp)
+            f = BlockFields(w[0], mu, w[5:], grads[b][0:3, :, 2:-2, 2:-2, 2:-2], G[:n], G[n], self.wall_d[b],
+                            self.gas.reynolds)
+            t = self.turb.evaluate(f)
+            self._tfields[b] = f
+            self.mu_t[b][inner] = t.mu_t
+            self._tD[b][(slice(None), *inner)] = t.diffusivity
+            self._tgrad[b][(slice(None), slice(None), *inner)] = G[:n]
+            self._tsrc[b], self._tjac[b], self._tE[b] = t.source, t.jacobian, t.cell_diffusivity
+            if t.cell_diffusivity is not None and self._tlap[b] is None:
+                self._tlap[b] = xp.zeros((n,) + tuple(self.cell_shapes[b]))
+        flat = [g.reshape((3 * n,) + g.shape[2:]) for g in self._tgrad]
+        for bc in self.bcs:
+            b = bc.patch.block
+            sgn = -1.0 if bc.name == "adiabatic_wall" else 1.0
+            for layer in (0, 1):
+                self.mu_t[b][bc.gi[layer][1:]] = sgn * self.mu_t[b][bc.ii[layer][1:]]
+                self._tD[b][bc.gi[layer]] = self._tD[b][bc.ii[layer]]
+            flat[b][bc.gi[0]] = flat[b][bc.ii[0]]
+        self.exchange([x[None] for x in self.mu_t])
+        self.exchange(self._tD)
+        self.exchange(flat, layer1_only=True)
+
+    def _turbulence_diffusion(self, b, d, ch, Wd, lo, hi, ws):
+        """Diffusive flux ``D_f / Re (grad phi)_f . S`` of the turbulence variables on a
+        face chunk, (n, faces...), with the corrected face gradient of
+        :mod:`cfd.numerics.viscous` (``D_f`` the average of the two cells); where the
+        model has a cell diffusivity, the outward sums ``sum_f (grad phi)_f . S / Re``
+        of the chunk's cells are accumulated too."""
+        xp = self.xp
+        n = self.turb.n
+        fs = ch.ha.shape
+        Gt = self._tgrad[b][(slice(None), slice(None), *ch.w[1:])]
+        Dt = self._tD[b][ch.w]
+        gs = ws.get("turb_gs", (n, 3) + fs)
+        xp.add(Gt[(slice(None), *lo)], Gt[(slice(None), *hi)], out=gs)           # 2 avg
+        corr = ws.get("turb_corr", (n,) + fs)
+        einsum_into(xp, "vj...,j...->v...", gs, ch.d, corr)
+        corr *= -1.0                                          # 2 corr = 2 (phi_R - phi_L) - 2 avg . d
+        t = ws.get("turb_t", (n,) + fs)
+        xp.subtract(Wd[hi][5:], Wd[lo][5:], out=t)
+        t += t
+        corr += t
+        gS = ws.get("turb_gS", (n,) + fs)
+        einsum_into(xp, "vj...,j...->v...", gs, ch.S, gS)
+        gS += corr * ch.d_s                                   # 2 (avg . S + corr d.S/|d|^2)
+        lap = self._tlap[b]
+        if lap is not None:
+            g = ws.get("turb_g", (n,) + fs)
+            xp.multiply(gS, 0.5 / self.gas.reynolds, out=g)
+            Lc = lap[ch.r]
+            if d == 0:
+                xp.subtract(g[_sl(4, 1, 1, None)], g[_sl(4, 1, 0, -1)], out=Lc)
+            else:
+                Lc += g[_sl(4, 1 + d, 1, None)]
+                Lc -= g[_sl(4, 1 + d, 0, -1)]
+        Df = ws.get("turb_Df", (n,) + fs)
+        xp.add(Dt[lo], Dt[hi], out=Df)
+        Df *= 0.25 / self.gas.reynolds
+        gS *= Df
+        return gS

@@ -1,0 +1,155 @@
+"""Implicit step of the turbulence equations, loosely coupled with the mean flow.
+
+Each steady iteration first advances the mean flow with the eddy viscosity
+frozen (:class:`cfd.solver.implicit.ImplicitOperator`), then solves, one scalar
+system per turbulence variable with the mean flow frozen,
+
+    (V / dt + V J_j + dR1_j / d(rho phi_j)) d(rho phi_j) = -R_j,
+
+where R_j is the full residual of the equation (second-order convection,
+diffusion, sources), J_j the model's non-negative source linearisation
+(destruction implicit, production explicit) and R1_j the first-order upwind
+convection on the face mass flux of the residual plus the two-point diffusion
+``D_f (d . S) / |d|^2 (phi_R - phi_L) / Re``.  Boundary ghosts enter the diagonal
+through ``d phi_ghost / d phi_interior`` of the model (walls -1, copies +1, far
+field 0), block interfaces and the C-grid wake cut as off-diagonal couplings.
+Each system is a sparse LU solve (scipy SuperLU).  After the solve the update is
+limited so that ``rho phi`` never falls below ``min_ratio`` times its old value
+(positive k, omega and nu-tilde).
+
+References
+----------
+J. Blazek, Computational Fluid Dynamics, 3rd ed., 2015, Sec. 7.2 (turbulence
+equations solved after the mean flow, implicit sources).
+F. R. Menter, Two-equation eddy-viscosity turbulence models for engineering
+applications, AIAA J. 32 (1994) 1598-1605 (implicit destruction).
+"""
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+
+from ..solver.system import _sl
+
+
+class TurbulenceImplicit:
+    """Scalar implicit systems of the turbulence equations of a FlowSystem.
+
+    Parameters
+    ----------
+    system : FlowSystem
+        With a turbulence model.
+    gpad : list of ndarray
+        Padded global cell numbers per block (-1 in physical ghosts), from
+        :class:`cfd.solver.implicit.ImplicitOperator`.
+    min_ratio : float
+        Smallest allowed ratio of new to old ``rho phi`` in one step.
+    """
+
+    def __init__(self, system, gpad, min_ratio=0.2):
+        s = self.sys = system
+        self.model = s.turb
+        self.min_ratio = min_ratio
+        n = self.model.n
+        cg = [np.zeros((n,) + shp) for shp in s.pad_shapes]     # d phi_g / d phi_i per ghost cell
+        for bc in s.bcs:
+            cg[bc.patch.block][bc.gi[0]] = self.model.ghost_factor(bc.name)[:, None, None]
+        self.groups = []
+        for b in range(len(s.cell_shapes)):
+            for d in range(2 if s.two_d[b] else 3):
+                nd = s.cell_shapes[b][d]
+                other = [slice(2, -2)] * 3
+                other[d] = slice(None)
+                G = gpad[b][tuple(other)]
+                C = cg[b][(slice(None), *other)]
+                iL, iR = G[_sl(3, d, 1, nd + 2)], G[_sl(3, d, 2, nd + 3)]
+                cL, cR = C[_sl(4, 1 + d, 1, nd + 2)], C[_sl(4, 1 + d, 2, nd + 3)]
+                f = np.arange(nd + 1).reshape([-1 if a == d else 1 for a in range(3)])
+                ownL = np.broadcast_to(f >= 1, iL.shape) & (iL >= 0)
+                ownR = np.broadcast_to(f <= nd - 1, iL.shape) & (iR >= 0)
+                S = s.metrics[b].S[d]
+                dv = s.dvec[b][d]
+                d_s = np.sum(dv * S, axis=0) / np.sum(dv * dv, axis=0)
+                self.groups.append((b, d, nd, tuple(other), iL, iR, cL, cR, ownL, ownR, d_s))
+        self.stats = {"solves": 0}
+
+    def source_jacobian(self):
+        """Per block, ``max(0, -d s_j / d(rho phi_j))`` (n, cells...) by a forward
+        difference of the model's local source in its own variable (gradients and the
+        mean flow frozen, as in the residual that was evaluated last); at least the
+        model's own linearisation."""
+        s = self.sys
+        out = []
+        for b, f in enumerate(s._tfields):
+            base = s._tsrc[b]
+            jac = np.array(s._tjac[b])
+            for j in range(self.model.n):
+                phi = f.phi.copy()
+                h = 1e-6 * np.maximum(np.abs(phi[j]), 1e-12)
+                phi[j] = phi[j] + h
+                t = self.model.evaluate(replace(f, phi=phi))
+                dsd = -(t.source[j] - base[j]) / (h * f.rho)
+                jac[j] = np.maximum(jac[j], dsd)
+            out.append(jac)
+        return out
+
+    def assemble(self, W, diag, j, jac=None):
+        """CSC matrix of variable j; ``diag`` (ncells,) is V / dt [L^3 / T]."""
+        s = self.sys
+        re = s.gas.reynolds
+        rows, cols, vals = [], [], []
+        for (b, d, nd, other, iL, iR, cL, cR, ownL, ownR, d_s) in self.groups:
+            rho = W[b][0][other]
+            rL, rR = rho[_sl(3, d, 1, nd + 2)], rho[_sl(3, d, 2, nd + 3)]
+            D = s._tD[b][j][other]
+            Df = 0.5 * (D[_sl(3, d, 1, nd + 2)] + D[_sl(3, d, 2, nd + 3)])
+            kL = kR = Df * (d_s / re)
+            if s._tE[b] is not None:                     # cell diffusivity of the row's cell
+                E = np.zeros(s.pad_shapes[b])
+                E[2:-2, 2:-2, 2:-2] = s._tE[b][j]
+                E = E[other]
+                kL = (Df + E[_sl(3, d, 1, nd + 2)]) * (d_s / re)
+                kR = (Df + E[_sl(3, d, 2, nd + 3)]) * (d_s / re)
+            m = s._mflux[b][d]
+            mp, mm = np.maximum(m, 0.0), np.minimum(m, 0.0)
+            ghR, ghL = iR < 0, iL < 0
+            # row of the left cell: +F, dF/dphi_L = m+ + k, dF/dphi_R = m- - k
+            sel = ownL
+            aL, aR = mp + kL, mm - kL
+            dL = np.where(ghR, aL + cR[j] * aR, aL) / rL
+            rows += [iL[sel], iL[sel & ~ghR]]
+            cols += [iL[sel], iR[sel & ~ghR]]
+            vals += [dL[sel], (aR / rR)[sel & ~ghR]]
+            # row of the right cell: -F
+            sel = ownR
+            aL, aR = mp + kR, mm - kR
+            dR = np.where(ghL, aR + cL[j] * aL, aR) / rR
+            rows += [iR[sel], iR[sel & ~ghL]]
+            cols += [iR[sel], iL[sel & ~ghL]]
+            vals += [-dR[sel], (-aL / rL)[sel & ~ghL]]
+        jac = s.to_vector([(x[j] * m.volume)[None] for x, m in zip(jac or s._tjac, s.metrics)])[:, 0]
+        idx = np.arange(s.ncells)
+        rows.append(idx)
+        cols.append(idx)
+        vals.append(diag + jac)
+        A = sp.coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                          shape=(s.ncells, s.ncells))
+        return A.tocsc()
+
+    def solve(self, W, diag, rhs):
+        """Updates ``d(rho phi)`` (ncells, n) for right-hand sides ``rhs = -R_turb`` (ncells, n)."""
+        out = np.empty_like(rhs)
+        jac = self.source_jacobian()
+        for j in range(rhs.shape[1]):
+            A = self.assemble(W, diag, j, jac)
+            lu = spla.splu(A, permc_spec="COLAMD")
+            out[:, j] = lu.solve(np.ascontiguousarray(rhs[:, j]))
+            self.stats["solves"] += 1
+        return out
+
+    def limit(self, Ut, dUt):
+        """Keep ``rho phi`` above ``min_ratio`` times its old value (per cell and variable)."""
+        return np.maximum(dUt, (self.min_ratio - 1.0) * Ut)
