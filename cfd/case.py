@@ -13,6 +13,10 @@ Example (Python)::
     result = case.run()         # SteadyResult: converged, iterations, forces (CL, CD, ..., Cm)
     case.write_outputs()        # restart (.npz) and VTK, each with the settings
 
+A RANS case adds ``"turbulence": {"model": "sa"}`` (any name of
+:data:`cfd.turbulence.MODELS`) with ``"flow": {"model": "navier_stokes", ...}``; the
+state then carries the model's variables after the mean flow (``nvar = 5 + n``).
+
 A grid object (``MultiBlockGrid``) can be passed instead of a file name; this
 is how ``saccon_fdm`` will hand over the grids it builds.
 """
@@ -32,6 +36,7 @@ from .io import vtk
 from .physics.gas import PerfectGas, freestream_primitive
 from .solver.steady import SteadyControl, SteadySolver
 from .solver.system import BoundarySpec, FlowSystem, Numerics
+from .turbulence import make_model
 
 log = logging.getLogger(__name__)
 
@@ -69,9 +74,13 @@ class Case:
         nm = Numerics(s.numerics.limiter, s.numerics.entropy_fix, s.numerics.low_mach_fix, s.numerics.mach_cutoff,
                       f.model == "navier_stokes", threads=s.numerics.threads,
                       linear_entropy_fix={"auto": None, "on": True, "off": False}[s.numerics.linear_entropy_fix])
+        # RANS model ([turbulence]; settings validation ensures flow.model = "navier_stokes")
+        t = s.turbulence
+        self.turbulence = None if t.model == "none" else make_model(t.model, **st.turbulence_options(t))
         bspecs = [BoundarySpec(b.block, b.face, b.type, tuple(b.range1) or None, tuple(b.range2) or None,
                                tuple((b.params or {}).items())) for b in s.boundary]
-        self.system = FlowSystem(grid, bspecs, self.gas, freestream_primitive(self.gas, self.alpha, self.beta), nm, xp)
+        self.system = FlowSystem(grid, bspecs, self.gas, freestream_primitive(self.gas, self.alpha, self.beta), nm, xp,
+                                 turbulence=self.turbulence)
         sv = s.solver
         self.control = SteadyControl(sv.cfl_start, sv.cfl_max, sv.cfl_growth, sv.max_iterations, sv.residual_drop,
                                      sv.force_tolerance, sv.force_window, sv.stop_on, sv.linear_solver,
@@ -95,12 +104,17 @@ class Case:
         return tomli_w.dumps(d)
 
     def restart_from(self, path):
-        """Start from a restart file (same grid)."""
+        """Start from a restart file (same grid).
+
+        The CFL continues from the stored one; a mean-flow-only restart (an Euler or
+        laminar solution) of a RANS case starts the turbulence variables from the free
+        stream and the CFL from ``cfl_start`` (see :func:`cfd.io.restart.load_into`)."""
         r = rst.read_restart(path)
         W = self.system.new_state()
         rst.load_into(self.system, W, r)
         self.solver.initialise(W)
-        self.solver.cfl = max(r["cfl"], self.control.cfl_start)
+        same = r["W"][0].shape[0] == self.system.nvar
+        self.solver.cfl = max(r["cfl"], self.control.cfl_start) if same else self.control.cfl_start
         return self
 
     def run(self, callback=None):
@@ -129,21 +143,33 @@ class Case:
         _, walls = self.system.residual(self.solver.W, record=True)
         return surface_coefficients(self.system, walls, self.alpha, self.beta)
 
+    def cell_fields(self, b):
+        """Cell data of block ``b`` written to VTK: density, velocity, pressure, Mach, Cp and,
+        with a turbulence model, ``mu_t`` (eddy viscosity ratio mu_t / mu_inf) and the model's
+        variables by name (``nu_tilde``; ``k``, ``omega``; non-dimensional, see
+        :mod:`cfd.turbulence.base`).  ``mu_t`` is that of the last residual evaluation."""
+        sysm = self.system
+        w = np.asarray(sysm.interior(self.solver.W, b))
+        c = np.sqrt(self.gas.gamma * w[4] / w[0])
+        fields = {"density": w[0], "velocity": w[1:4], "pressure": w[4],
+                  "mach": np.sqrt(np.sum(w[1:4] ** 2, 0)) / c, "cp": (w[4] - self.gas.p_inf) / 0.5}
+        if sysm.turb is not None:
+            fields["mu_t"] = np.asarray(sysm.mu_t[b][2:-2, 2:-2, 2:-2])
+            for j, name in enumerate(sysm.turb.variables):
+                fields[name] = w[5 + j]
+        return fields
+
     def write_vtk(self):
         d = self.output_dir()
         name = self.settings.output.name
         toml = self.settings_toml
         sysm = self.system
+        surf = self.surface()            # evaluates the residual: mu_t of the current state
         files = []
         for b in range(len(self.grid.blocks)):
-            w = np.asarray(sysm.interior(self.solver.W, b))
-            c = np.sqrt(self.gas.gamma * w[4] / w[0])
-            fields = {"density": w[0], "velocity": w[1:4], "pressure": w[4],
-                      "mach": np.sqrt(np.sum(w[1:4] ** 2, 0)) / c, "cp": (w[4] - self.gas.p_inf) / 0.5}
             f = d / f"{name}_b{b}.vts"
-            vtk.write_block(f, np.asarray(self.grid.blocks[b].xyz), fields, toml)
+            vtk.write_block(f, np.asarray(self.grid.blocks[b].xyz), self.cell_fields(b), toml)
             files.append(f)
-        surf = self.surface()
         if surf:
             quads = np.concatenate([vtk.wall_quads(sysm, sysm.bcs[s["bc"]]) for s in surf])
             f = d / f"{name}_surface.vtp"

@@ -2,6 +2,8 @@
 
 ``run`` shows a progress bar (tqdm) with the residual drop and CL/CD; Ctrl-C
 writes a restart file of the last completed iteration and exits with status 130.
+RANS cases (a ``[turbulence]`` section) run the same way; exit status 0 converged,
+1 not converged, 2 bad settings or restart, 3 diverged.
 """
 from __future__ import annotations
 
@@ -22,7 +24,11 @@ def _run(args):
         print(f"error: {e}", file=sys.stderr)
         return 2
     if args.restart:
-        case.restart_from(args.restart)
+        try:
+            case.restart_from(args.restart)
+        except (ValueError, FileNotFoundError, KeyError) as e:
+            print(f"error: restart {args.restart}: {e}", file=sys.stderr)
+            return 2
     bar = tqdm(total=case.control.max_iterations, unit="it", dynamic_ncols=True)
     every = case.settings.output.restart_every
 

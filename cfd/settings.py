@@ -10,6 +10,7 @@ One section per concern::
                  matrix_free, krylov_tol, krylov_iterations
     [reference]  area, length, span, point
     [output]     directory, name, vtk, restart_every
+    [turbulence] model, vortex_correction, production_limit, freestream_nu_ratio, k_inf, omega_inf
     [[boundary]] block, face, type, range1, range2, params
 
 Unknown keys and bad values raise :class:`SettingsError` naming the field, the
@@ -27,6 +28,8 @@ from pathlib import Path
 from .bcs import BCS
 from .grid.block import FACES
 from .numerics.reconstruction import LIMITERS
+from .turbulence import MODELS as TURBULENCE_MODELS
+from .turbulence import VARIANTS as KOMEGA_MODELS
 
 
 class SettingsError(ValueError):
@@ -107,6 +110,67 @@ class OutputSettings:
 
 
 @dataclass(frozen=True)
+class TurbulenceSettings:
+    """RANS turbulence model (:mod:`cfd.turbulence`); ``model = "none"``: laminar / inviscid.
+
+    Options apply to one family only (``TURBULENCE_OPTIONS``); one that does not apply
+    to the chosen model must keep its default.
+    """
+
+    model: str = _f("none", choices=("none",) + tuple(sorted(TURBULENCE_MODELS)),
+                    doc="turbulence model (needs flow.model = 'navier_stokes')")
+    vortex_correction: str = _f("default", choices=("default", "on", "off"),
+                                doc="k-omega: P_omega vortex correction (default: the model's own choice)")
+    production_limit: float = _f(-1.0, doc="k-omega: P_k <= limit beta* rho omega k; -1 = model default, 0 = off")
+    freestream_nu_ratio: float = _f(3.0, lo=0.0, lo_open=True, doc="SA: free-stream nu_tilde / nu_inf")
+    k_inf: float = _f(9e-9, lo=0.0, lo_open=True, doc="k-omega: free-stream k / a_inf^2")
+    omega_inf: float = _f(1e-6, lo=0.0, lo_open=True, doc="k-omega: free-stream omega mu_inf / (rho_inf a_inf^2)")
+
+
+_SA_OPTIONS = ("freestream_nu_ratio",)
+_KOMEGA_OPTIONS = ("vortex_correction", "production_limit", "k_inf", "omega_inf")
+TURBULENCE_OPTIONS = {"none": (), **{name: (_KOMEGA_OPTIONS if name in KOMEGA_MODELS else
+                                            _SA_OPTIONS if name.startswith("sa") else ())
+                                     for name in TURBULENCE_MODELS}}
+"""The ``[turbulence]`` options that apply to each model."""
+
+
+def turbulence_options(t: TurbulenceSettings) -> dict:
+    """Keyword arguments of :func:`cfd.turbulence.make_model` for ``t.model`` (its options only)."""
+    opts = TURBULENCE_OPTIONS[t.model]
+    out = {}
+    if "freestream_nu_ratio" in opts:
+        out["freestream_ratio"] = t.freestream_nu_ratio
+    if "vortex_correction" in opts:
+        out["vortex_correction"] = {"default": None, "on": True, "off": False}[t.vortex_correction]
+    if "production_limit" in opts:
+        out["production_limit"] = None if t.production_limit == -1.0 else t.production_limit
+    if "k_inf" in opts:
+        out["k_inf"], out["omega_inf"] = t.k_inf, t.omega_inf
+    return out
+
+
+def _check_turbulence(t: TurbulenceSettings, flow: FlowSettings):
+    if t.model != "none" and flow.model != "navier_stokes":
+        raise SettingsError(f"turbulence.model = {t.model!r}: needs flow.model = 'navier_stokes' "
+                            f"(flow.model = {flow.model!r}); use turbulence.model = 'none' for {flow.model!r}")
+    if t.production_limit != -1.0 and not t.production_limit >= 0.0:
+        raise SettingsError(f"turbulence.production_limit = {t.production_limit!r}: allowed are -1 (the model's "
+                            f"default), 0 (off) or a number > 0")
+    opts = TURBULENCE_OPTIONS[t.model]
+    defaults = TurbulenceSettings()
+    for f in dataclasses.fields(TurbulenceSettings):
+        if f.name == "model" or f.name in opts:
+            continue
+        val = getattr(t, f.name)
+        if val != getattr(defaults, f.name):
+            applies = sorted(m for m, o in TURBULENCE_OPTIONS.items() if f.name in o)
+            raise SettingsError(f"turbulence.{f.name} = {val!r}: does not apply to model {t.model!r} (it is an "
+                                f"option of {applies}); remove it or keep the default "
+                                f"{getattr(defaults, f.name)!r}")
+
+
+@dataclass(frozen=True)
 class BoundarySettings:
     block: int = _f(0, lo=0)
     face: str = _f("imin", choices=FACES)
@@ -124,12 +188,13 @@ class CaseSettings:
     solver: SolverSettings = field(default_factory=SolverSettings)
     reference: ReferenceSettings = field(default_factory=ReferenceSettings)
     output: OutputSettings = field(default_factory=OutputSettings)
+    turbulence: TurbulenceSettings = field(default_factory=TurbulenceSettings)
     boundary: tuple = ()
     base_dir: str = "."
 
 
 SECTIONS = {"grid": GridSettings, "flow": FlowSettings, "numerics": NumericsSettings, "solver": SolverSettings,
-            "reference": ReferenceSettings, "output": OutputSettings}
+            "reference": ReferenceSettings, "output": OutputSettings, "turbulence": TurbulenceSettings}
 
 
 def _check(cls, data, where):
@@ -191,6 +256,7 @@ def from_dict(data: dict, base_dir=".") -> CaseSettings:
     s = CaseSettings(**kw, base_dir=str(base_dir))
     if s.flow.model == "navier_stokes" and s.flow.reynolds <= 0:
         raise SettingsError(f"flow.reynolds = {s.flow.reynolds!r}: must be > 0 for model 'navier_stokes'")
+    _check_turbulence(s.turbulence, s.flow)
     if len(s.reference.point) != 3:
         raise SettingsError(f"reference.point = {s.reference.point!r}: must have 3 numbers")
     return s

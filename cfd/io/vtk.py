@@ -1,7 +1,8 @@
 """VTK XML output (ParaView-readable): structured volume blocks and wall surfaces.
 
 - ``NAME_bK.vts``: one StructuredGrid per block, node coordinates and cell data
-  (density, velocity, pressure, Mach, Cp);
+  (density, velocity, pressure, Mach, Cp; with a turbulence model also ``mu_t``,
+  the eddy viscosity ratio mu_t / mu_inf, and the model's variables by name);
 - ``NAME_surface.vtp``: PolyData of all wall faces (quads) with Cp and the
   skin-friction vector;
 - ``NAME.vtm``: a MultiBlock index of the above.

@@ -12,7 +12,9 @@ state with the CFL divided by 10 (up to ``max_retries`` times); then
 Convergence: residual norms per equation ``rms(R_k / V)``; the residual drop is
 the largest over equations of ``norm_k / norm_k(first iteration)`` (equations
 whose initial norm is below 1e-12 of the largest are ignored, e.g. the spanwise
-momentum of a 2D case).  Force convergence: the range of CL, CD and Cm over the
+momentum of a 2D case).  The turbulence equations are measured from the largest
+norm they have reached (their initial residual, from a uniform free stream, is
+only that of the wall ghosts and is no scale).  Force convergence: the range of CL, CD and Cm over the
 last ``force_window`` iterations is below ``force_tolerance``.  ``stop_on``
 selects "residual", "forces", or "either".
 
@@ -60,6 +62,8 @@ class SteadyControl:
     matrix_free: bool = False
     krylov_tol: float = 0.05
     krylov_iterations: int = 30
+    turbulence_cfl_max: float = 0.0
+    """Largest CFL number of the turbulence equations (0 = that of the mean flow)."""
 
 
 @dataclass
@@ -171,7 +175,8 @@ class SteadySolver:
                 dU, info = self.op.solve(A, -Rm)
             dU = self._limit(U0[:, :5], dU)
             if self.top is not None:
-                dT = self.top.solve(self.W, diag, -Rv[:, 5:])
+                ct = self.ctl.turbulence_cfl_max
+                dT = self.top.solve(self.W, lam / min(self.cfl, ct) if ct > 0 else diag, -Rv[:, 5:])
                 dU = np.concatenate([dU, self.top.limit(U0[:, 5:], dT)], axis=1)
             Wn = [w.copy() for w in self.W]
             U = U0 + dU
@@ -253,12 +258,14 @@ class SteadySolver:
                 self._retries = 0
             if self.norm0 is None:
                 self.norm0 = norms.copy()
+            else:                   # turbulence equations: from their peak (they start from a uniform field)
+                self.norm0[5:] = np.maximum(self.norm0[5:], norms[5:])
             h.iteration.append(it)
             h.residuals.append(norms)
             h.cfl.append(self.cfl)
             h.forces.append(forces)
             h.wall_time.append(time.perf_counter() - t0)
-            act = self.norm0 > 1e-12 * self.norm0.max()
+            act = self._active()
             drop = float(np.max(norms[act] / self.norm0[act]))
             res_ok = drop <= c.residual_drop
             frc_ok = False
@@ -294,5 +301,12 @@ class SteadySolver:
     @property
     def residual_drop(self):
         n = self.history.residuals[-1]
-        act = self.norm0 > 1e-12 * self.norm0.max()
+        act = self._active()
         return float(np.max(n[act] / self.norm0[act]))
+
+    def _active(self):
+        """Equations that count in the residual drop: the mean-flow ones whose initial
+        norm is above 1e-12 of the largest mean-flow norm, and every turbulence one."""
+        act = self.norm0 > 1e-12 * self.norm0[:5].max()
+        act[5:] = True
+        return act

@@ -77,27 +77,33 @@ class TurbulenceImplicit:
         self.stats = {"solves": 0}
 
     def source_jacobian(self):
-        """Per block, ``max(0, -d s_j / d(rho phi_j))`` (n, cells...) by a forward
-        difference of the model's local source in its own variable (gradients and the
-        mean flow frozen, as in the residual that was evaluated last); at least the
-        model's own linearisation."""
+        """Per block, the local source Jacobian ``J[i, j] = -d s_i / d(rho phi_j)``
+        (n, n, cells...) by forward differences of the model's source (gradients and
+        the mean flow frozen, as in the residual evaluated last).  The diagonal is at
+        least the model's own non-negative linearisation (a production that grows
+        with the variable stays explicit); the off-diagonal terms couple the
+        equations of a cell (k and omega)."""
         s = self.sys
+        n = self.model.n
         out = []
         for b, f in enumerate(s._tfields):
             base = s._tsrc[b]
-            jac = np.array(s._tjac[b])
-            for j in range(self.model.n):
+            J = np.zeros((n, n) + base.shape[1:])
+            for j in range(n):
                 phi = f.phi.copy()
                 h = 1e-6 * np.maximum(np.abs(phi[j]), 1e-12)
                 phi[j] = phi[j] + h
                 t = self.model.evaluate(replace(f, phi=phi))
-                dsd = -(t.source[j] - base[j]) / (h * f.rho)
-                jac[j] = np.maximum(jac[j], dsd)
-            out.append(jac)
+                J[:, j] = -(t.source - base) / (h * f.rho)
+            for j in range(n):
+                J[j, j] = np.maximum(J[j, j], s._tjac[b][j])
+            out.append(J)
         return out
 
     def assemble(self, W, diag, j, jac=None):
-        """CSC matrix of variable j; ``diag`` (ncells,) is V / dt [L^3 / T]."""
+        """COO matrix of the transport of variable j plus ``diag`` (ncells,), V / dt
+        [L^3 / T], plus the source Jacobian's diagonal (``jac``: from
+        :meth:`source_jacobian`, else the model's own)."""
         s = self.sys
         re = s.gas.reynolds
         rows, cols, vals = [], [], []
@@ -130,21 +136,27 @@ class TurbulenceImplicit:
             rows += [iR[sel], iR[sel & ~ghL]]
             cols += [iR[sel], iL[sel & ~ghL]]
             vals += [-dR[sel], (-aL / rL)[sel & ~ghL]]
-        jac = s.to_vector([(x[j] * m.volume)[None] for x, m in zip(jac or s._tjac, s.metrics)])[:, 0]
+        if jac is None:
+            jv = s.to_vector([(x[j] * m.volume)[None] for x, m in zip(s._tjac, s.metrics)])[:, 0]
+        else:
+            jv = s.to_vector([(x[j, j] * m.volume)[None] for x, m in zip(jac, s.metrics)])[:, 0]
         idx = np.arange(s.ncells)
         rows.append(idx)
         cols.append(idx)
-        vals.append(diag + jac)
+        vals.append(diag + jv)
         A = sp.coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
                           shape=(s.ncells, s.ncells))
-        return A.tocsc()
+        return A
 
     def solve(self, W, diag, rhs):
-        """Updates ``d(rho phi)`` (ncells, n) for right-hand sides ``rhs = -R_turb`` (ncells, n)."""
+        """Updates ``d(rho phi)`` (ncells, n) for right-hand sides ``rhs = -R_turb``
+        (ncells, n): one sparse LU per variable, the other variables frozen (the
+        off-diagonal source terms of :meth:`source_jacobian` are not used: with them
+        the k-omega iteration diverged on the NACA 0012 at 10 deg)."""
         out = np.empty_like(rhs)
         jac = self.source_jacobian()
         for j in range(rhs.shape[1]):
-            A = self.assemble(W, diag, j, jac)
+            A = self.assemble(W, diag, j, jac).tocsc()
             lu = spla.splu(A, permc_spec="COLAMD")
             out[:, j] = lu.solve(np.ascontiguousarray(rhs[:, j]))
             self.stats["solves"] += 1

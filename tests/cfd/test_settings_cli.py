@@ -85,3 +85,51 @@ def test_ctrl_c_writes_restart_and_resume_continues(tmp_path, monkeypatch):
     assert np.allclose(norms, r["history"]["residuals"][-1], rtol=1e-10, atol=1e-300)
     assert case.solver.cfl == r["cfl"]
     assert main(["run", str(case_file), "--restart", str(tmp_path / "out" / "bump_restart.npz")]) == 0
+
+
+def test_cli_run_rans_case(tmp_path, capsys):
+    """``cfd run`` on a RANS case (SA, TMR flat plate 35x25): converges, writes a restart with
+    the turbulence variable (nvar 6) and VTK with mu_t; a restart of another model is refused."""
+    from pathlib import Path
+    grid = Path(__file__).resolve().parents[1] / "data" / "grids" / "flatplate_clust2_4levelsdown_35x25.p2dfmt"
+    toml = f'''[grid]
+file = "{grid.as_posix()}"
+[flow]
+mach = 0.2
+reynolds = 5e6
+model = "navier_stokes"
+temperature = 300.0
+[numerics]
+limiter = "none"
+[solver]
+cfl_start = 1.0
+cfl_growth = 1.2
+cfl_max = 1e4
+max_iterations = 400
+residual_drop = 1e-8
+[reference]
+area = 2.0
+[output]
+name = "plate"
+[turbulence]
+model = "sa"
+'''
+    for face, typ, r1 in (("jmin", "symmetry", "[0, 6]"), ("jmin", "adiabatic_wall", "[6, 34]"),
+                          ("jmax", "outflow_pressure", None), ("imin", "farfield", None),
+                          ("imax", "outflow_pressure", None), ("kmin", "symmetry", None),
+                          ("kmax", "symmetry", None)):
+        toml += f'[[boundary]]\nface = "{face}"\ntype = "{typ}"\n' + (f"range1 = {r1}\n" if r1 else "")
+    case_file = tmp_path / "plate.toml"
+    case_file.write_text(toml)
+    assert main(["run", str(case_file)]) == 0
+    printed = capsys.readouterr().out
+    cd = float(printed.split("CD  =")[1].split()[0])
+    assert abs(cd / 0.00295438 - 1) < 0.08, printed          # TMR CFL3D SA 35x25 (test_rans_case.py)
+    out = tmp_path / "out"
+    r = read_restart(out / "plate_restart.npz")
+    assert r["W"][0].shape == (6, 34, 24, 1) and 'model = "sa"' in r["settings_toml"]
+    assert 'Name="mu_t"' in (out / "plate_b0.vts").read_text()
+    # an SA restart cannot start an SST case: clear error, exit status 2
+    (tmp_path / "sst.toml").write_text(toml.replace('model = "sa"', 'model = "sst"'))
+    assert main(["run", str(tmp_path / "sst.toml"), "--restart", str(out / "plate_restart.npz")]) == 2
+    assert "has 6 variables" in capsys.readouterr().err
