@@ -1,0 +1,41 @@
+"""Benchmark: convergence of the NACA 0012 RANS case (issue 4, point 4).
+
+Run ``python -m cfd.bench_rans [--model sst] [--alpha 10] [--grid PATH]``; prints
+the iterations, the wall time, whether it converged (residual drop of 5 orders or
+forces steady to 1e-5 over 30 iterations) and the forces, split into pressure and
+friction parts.  Goal (issue 4): SST at alpha 10 deg on 225x65 in under 270 s on
+the 2-core development machine.
+"""
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+GRID = Path(__file__).resolve().parents[1] / "tests" / "data" / "grids" / "n0012_225-65.p2dfmt"
+
+
+def main(argv=None):
+    from .verification.tmr import naca0012, rans_control
+    p = argparse.ArgumentParser(prog="python -m cfd.bench_rans")
+    p.add_argument("--model", default="sst")
+    p.add_argument("--alpha", type=float, default=10.0)
+    p.add_argument("--grid", default=str(GRID))
+    p.add_argument("--max-iterations", type=int, default=400)
+    a = p.parse_args(argv)
+    t0 = time.perf_counter()
+    sol = naca0012(a.grid, a.model, a.alpha, rans_control(max_iterations=a.max_iterations, residual_drop=1e-5,
+                                                           force_tolerance=1e-5))
+    t_setup = time.perf_counter() - t0
+    res = sol.run()
+    f = res.forces
+    print(f"NACA 0012 {Path(a.grid).name} {a.model} alpha {a.alpha:g} deg: {res.reason} after {res.iterations} "
+          f"iterations, {res.wall_time:.1f} s (+{t_setup:.1f} s setup incl. wall distance), "
+          f"residual drop {sol.residual_drop:.2e}, converged {res.converged}")
+    print(f"  CL {f['CL']:.5f} (pressure {f['CL_p']:.5f}, friction {f['CL_v']:.6f})  "
+          f"CD {f['CD']:.6f} (pressure {f['CD_p']:.6f}, friction {f['CD_v']:.6f})  Cm {f['Cm']:.5f}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
