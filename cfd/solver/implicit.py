@@ -227,9 +227,10 @@ class ImplicitOperator:
             R1 = Wd[_sl(4, 1 + d, 2, n + 3)]
             S = m.S[d]
             A = m.area[d]
-            nx, ny, nz = S[0] / A, S[1] / A, S[2] / A
+            Ap = np.where(A > 0, A, 1.0)                # collapsed faces (zero area) carry no flux
+            nx, ny, nz = S[0] / Ap, S[1] / Ap, S[2] / Ap
             vg = 0.0 if m.vg is None else m.vg[d]
-            vgn = vg / A
+            vgn = vg / Ap
             JL = flux_jacobian(L1, S[0], S[1], S[2], g)
             JR = flux_jacobian(R1, S[0], S[1], S[2], g)
             D = dissipation_matrix(L1, R1, nx, ny, nz, vgn, g, s.numerics.entropy_fix,

@@ -324,7 +324,8 @@ class FlowSystem:
                     fi = (slice(None), *f)
                     S = xp.ascontiguousarray(m.S[d][fi])
                     A = m.area[d][tuple(f)]
-                    ch = FaceChunk((slice(None), *w), fi, fi, S, S / A, 0.5 * A)
+                    # collapsed faces (zero area, e.g. a wing-tip block's edges) carry no flux
+                    ch = FaceChunk((slice(None), *w), fi, fi, S, S / xp.where(A > 0, A, 1.0), 0.5 * A)
                     if self.numerics.viscous:
                         dv = xp.ascontiguousarray(self.dvec[b][d][fi])
                         idd = 1.0 / xp.sum(dv * dv, axis=0)
