@@ -27,8 +27,12 @@ One implementation with the published switches:
 
 Production ``P_k = mu_t P / Re`` with ``P = 2 S_ij S_ij - 2/3 (div u)^2`` (TMR
 "tau_ij du_i/dx_j"; its ``-2/3 rho k div u`` part and the ``2/3 rho k`` of the
-stress are left out, as TMR allows for these models), limited as TMR gives for BSL
-and SST, ``P_k <= 20 beta* rho w k`` (``production_limit``; off for Wilcox).
+stress are left out, as TMR allows for these models), limited in the k equation as
+TMR gives for BSL and SST, ``P_k <= 20 beta* rho w k`` (``production_limit``; off for
+Wilcox); the omega equation takes the unlimited ``(gamma / nu_t) P`` (TMR; Menter,
+Kuntz & Langtry 2003).  (Limiting the omega production too starves omega at the
+leading-edge stagnation point, where k then grows without bound: found on the NACA
+0012 at 10 deg with SST.)
 
 Vortex correction (Brandsma et al., thesis Eq. 3.26): the strain measure in the
 production of omega is replaced by ``max(Omega^2, P)``, i.e. ``P_w`` is multiplied
@@ -52,6 +56,8 @@ D. C. Wilcox, Reassessment of the scale-determining equation for advanced
 turbulence models, AIAA J. 26 (1988) 1299-1310.
 F. R. Menter, Two-equation eddy-viscosity turbulence models for engineering
 applications, AIAA J. 32 (1994) 1598-1605.
+F. R. Menter, M. Kuntz, R. Langtry, Ten years of industrial experience with the SST
+turbulence model, Turbulence, Heat and Mass Transfer 4 (2003) 625-632.
 NASA Turbulence Modeling Resource, https://turbmodels.larc.nasa.gov/ (wilcox.html,
 bsl.html, sst.html: standard forms, free-stream values, production limiter).
 J. Brandsma, J. Kok, H. Dol, A. Elsenaar, Leading edge vortex flow computations
@@ -189,10 +195,12 @@ class KOmega(TurbulenceModel):
         else:
             mu_t = v.alpha_star * re * rho * k / w
         pfac = om * om if v.production == "vorticity" else p_strain
-        pk = mu_t / re * pfac                                           # tau_ij du_i/dx_j
-        if v.production_limit > 0:
+        pk = mu_t / re * pfac                                           # P = tau_ij du_i/dx_j
+        # (gamma / nu_t) P with the unlimited P (TMR; Menter 2003): gamma rho P / (mu_t / Re);
+        # for mu_t = alpha* rho k / omega this is gamma (omega / k) P_k (thesis Eq. 3.22)
+        pw = gamma * rho * pfac * (1.0 if v.sst_limiter else v.alpha_star)
+        if v.production_limit > 0:                                      # limiter in the k equation only
             pk = np.minimum(pk, v.production_limit * v.beta_star * rho * w * k)
-        pw = gamma * rho * re * pk / mu_t                               # (gamma / nu_t) P_k
         if v.vortex_correction:                                         # thesis Eq. 3.26
             pw = pw * np.maximum(1.0, om * om / np.maximum(pfac, 1e-300))
         dk = v.beta_star * rho * w * k

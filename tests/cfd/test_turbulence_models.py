@@ -350,3 +350,25 @@ def test_wall_ghosts_applied_by_the_flow_system(name):
             np.testing.assert_allclose(gh[1], 2 * ww - it[6], rtol=RTOL)
         # symmetry ahead of the plate: copies
         np.testing.assert_allclose(W[0][5:, 2:2 + i0, jg, 2:-2], W[0][5:, 2:2 + i0, ji, 2:-2], rtol=RTOL)
+
+
+@pytest.mark.parametrize("name", ["bsl", "sst"])
+def test_production_limiter_acts_on_the_k_equation_only(name):
+    """TMR / Menter et al. 2003: ``P_k <= 20 beta* rho omega k`` in the k equation, the
+    omega equation keeps ``(gamma / nu_t) P`` unlimited.  Regression: limiting the omega
+    production too let k grow without bound at the NACA 0012's leading-edge stagnation
+    point (SST, 10 deg)."""
+    k, w, rho = 1e-3, 0.5, 1.1                    # strong strain, low omega: the limiter is active
+    gu = shear(40.0)
+    f = fields([k, w], gu, rho=rho, d=1e3)       # far from walls: F1 = 0 (set 2), F2 = 0
+    m = make_model(name)
+    t = m.evaluate(f)
+    p, _, _ = strain_and_vorticity(gu)
+    bs = m.v.beta_star
+    assert t.mu_t / RE * p > 20 * bs * rho * w * k                       # unlimited P_k above the limit
+    np.testing.assert_allclose(t.source[0], 20 * bs * rho * w * k - bs * rho * w * k, rtol=1e-10)
+    s2 = m.v.set2
+    pw = t.source[1] + s2.beta * rho * w * w                             # no cross-diffusion (grad k = 0)
+    np.testing.assert_allclose(pw, s2.gamma_value(bs) * rho * p, rtol=1e-10)
+    unlimited = make_model(name, production_limit=0.0).evaluate(f)
+    np.testing.assert_allclose(unlimited.source[1], t.source[1], rtol=1e-12)
