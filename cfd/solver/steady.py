@@ -62,8 +62,6 @@ class SteadyControl:
     matrix_free: bool = False
     krylov_tol: float = 0.05
     krylov_iterations: int = 30
-    turbulence_cfl_max: float = 0.0
-    """Largest CFL number of the turbulence equations (0 = that of the mean flow)."""
 
 
 @dataclass
@@ -175,8 +173,7 @@ class SteadySolver:
                 dU, info = self.op.solve(A, -Rm)
             dU = self._limit(U0[:, :5], dU)
             if self.top is not None:
-                ct = self.ctl.turbulence_cfl_max
-                dT = self.top.solve(self.W, lam / min(self.cfl, ct) if ct > 0 else diag, -Rv[:, 5:])
+                dT = self.top.solve(self.W, diag, -Rv[:, 5:])
                 dU = np.concatenate([dU, self.top.limit(U0[:, 5:], dT)], axis=1)
             Wn = [w.copy() for w in self.W]
             U = U0 + dU
