@@ -77,26 +77,22 @@ class TurbulenceImplicit:
         self.stats = {"solves": 0}
 
     def source_jacobian(self):
-        """Per block, the local source Jacobian ``J[i, j] = -d s_i / d(rho phi_j)``
-        (n, n, cells...) by forward differences of the model's source (gradients and
-        the mean flow frozen, as in the residual evaluated last).  The diagonal is at
-        least the model's own non-negative linearisation (a production that grows
-        with the variable stays explicit); the off-diagonal terms couple the
-        equations of a cell (k and omega)."""
+        """Per block, ``max(-d s_j / d(rho phi_j), J_model_j)`` (n, cells...): the local
+        source derivative of each equation in its own variable by a forward difference
+        of the model's source (gradients and the mean flow frozen, as in the residual
+        evaluated last), at least the model's own non-negative linearisation (a
+        production that grows with the variable stays explicit)."""
         s = self.sys
-        n = self.model.n
         out = []
         for b, f in enumerate(s._tfields):
             base = s._tsrc[b]
-            J = np.zeros((n, n) + base.shape[1:])
-            for j in range(n):
+            J = np.array(s._tjac[b])
+            for j in range(self.model.n):
                 phi = f.phi.copy()
                 h = 1e-6 * np.maximum(np.abs(phi[j]), 1e-12)
                 phi[j] = phi[j] + h
                 t = self.model.evaluate(replace(f, phi=phi))
-                J[:, j] = -(t.source - base) / (h * f.rho)
-            for j in range(n):
-                J[j, j] = np.maximum(J[j, j], s._tjac[b][j])
+                np.maximum(J[j], -(t.source[j] - base[j]) / (h * f.rho), out=J[j])
             out.append(J)
         return out
 
@@ -107,16 +103,19 @@ class TurbulenceImplicit:
         s = self.sys
         re = s.gas.reynolds
         rows, cols, vals = [], [], []
+        Epad = {}                                        # padded cell diffusivities, one per block
+        for b, E in enumerate(s._tE):
+            if E is not None:
+                Epad[b] = np.zeros(s.pad_shapes[b])
+                Epad[b][2:-2, 2:-2, 2:-2] = E[j]
         for (b, d, nd, other, iL, iR, cL, cR, ownL, ownR, d_s) in self.groups:
             rho = W[b][0][other]
             rL, rR = rho[_sl(3, d, 1, nd + 2)], rho[_sl(3, d, 2, nd + 3)]
             D = s._tD[b][j][other]
             Df = 0.5 * (D[_sl(3, d, 1, nd + 2)] + D[_sl(3, d, 2, nd + 3)])
             kL = kR = Df * (d_s / re)
-            if s._tE[b] is not None:                     # cell diffusivity of the row's cell
-                E = np.zeros(s.pad_shapes[b])
-                E[2:-2, 2:-2, 2:-2] = s._tE[b][j]
-                E = E[other]
+            if b in Epad:                                # cell diffusivity of the row's cell
+                E = Epad[b][other]
                 kL = (Df + E[_sl(3, d, 1, nd + 2)]) * (d_s / re)
                 kR = (Df + E[_sl(3, d, 2, nd + 3)]) * (d_s / re)
             m = s._mflux[b][d]
@@ -136,10 +135,7 @@ class TurbulenceImplicit:
             rows += [iR[sel], iR[sel & ~ghL]]
             cols += [iR[sel], iL[sel & ~ghL]]
             vals += [-dR[sel], (-aL / rL)[sel & ~ghL]]
-        if jac is None:
-            jv = s.to_vector([(x[j] * m.volume)[None] for x, m in zip(s._tjac, s.metrics)])[:, 0]
-        else:
-            jv = s.to_vector([(x[j, j] * m.volume)[None] for x, m in zip(jac, s.metrics)])[:, 0]
+        jv = s.to_vector([(x[j] * m.volume)[None] for x, m in zip(jac or s._tjac, s.metrics)])[:, 0]
         idx = np.arange(s.ncells)
         rows.append(idx)
         cols.append(idx)
@@ -150,9 +146,9 @@ class TurbulenceImplicit:
 
     def solve(self, W, diag, rhs):
         """Updates ``d(rho phi)`` (ncells, n) for right-hand sides ``rhs = -R_turb``
-        (ncells, n): one sparse LU per variable, the other variables frozen (the
-        off-diagonal source terms of :meth:`source_jacobian` are not used: with them
-        the k-omega iteration diverged on the NACA 0012 at 10 deg)."""
+        (ncells, n): one sparse LU per variable, the other variables frozen (coupling
+        k and omega through their off-diagonal source terms made the iteration diverge
+        on the NACA 0012 at 10 deg)."""
         out = np.empty_like(rhs)
         jac = self.source_jacobian()
         for j in range(rhs.shape[1]):

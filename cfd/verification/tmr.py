@@ -35,16 +35,25 @@ def rans_control(max_iterations=600, residual_drop=1e-8, force_tolerance=0.0, **
                          stop_on="either" if force_tolerance > 0 else "residual", **kw)
 
 
+def flat_plate_boundaries(grid):
+    """Boundary specs of the TMR flat-plate grids: symmetry ahead of the plate and an
+    adiabatic wall from its leading edge (the grid node at x = 0) to the outflow, far
+    field at the inflow, static pressure at the outflow and the top."""
+    x = grid.blocks[0].xyz[0, :, 0, 0]
+    i0 = int(np.argmin(np.abs(x)))
+    if abs(x[i0]) > 1e-12:
+        raise ValueError(f"flat-plate grid: no node at x = 0 on jmin (nearest x = {x[i0]!r})")
+    ni = len(x) - 1
+    return [BoundarySpec(0, "jmin", "symmetry", (0, i0)), BoundarySpec(0, "jmin", "adiabatic_wall", (i0, ni)),
+            BoundarySpec(0, "jmax", "outflow_pressure"), BoundarySpec(0, "imin", "farfield"),
+            BoundarySpec(0, "imax", "outflow_pressure"), BoundarySpec(0, "kmin", "symmetry"),
+            BoundarySpec(0, "kmax", "symmetry")]
+
+
 def flat_plate(grid_file, model="sa", control=None, **model_options):
     """SteadySolver of the TMR flat plate on a grid file (see the module docstring)."""
     g = read_plot3d(Path(grid_file))
-    x = g.blocks[0].xyz[0, :, 0, 0]
-    i0 = int(np.argmin(np.abs(x)))
-    ni = len(x) - 1
-    bcs = [BoundarySpec(0, "jmin", "symmetry", (0, i0)), BoundarySpec(0, "jmin", "adiabatic_wall", (i0, ni)),
-           BoundarySpec(0, "jmax", "outflow_pressure"), BoundarySpec(0, "imin", "farfield"),
-           BoundarySpec(0, "imax", "outflow_pressure"), BoundarySpec(0, "kmin", "symmetry"),
-           BoundarySpec(0, "kmax", "symmetry")]
+    bcs = flat_plate_boundaries(g)
     gas = PerfectGas(mach=0.2, reynolds=5e6, sutherland_ratio=SUTHERLAND_300K)
     s = FlowSystem(g, bcs, gas, freestream_primitive(gas, 0.0, 0.0), Numerics(limiter="none", viscous=True),
                    turbulence=make_model(model, **model_options))

@@ -24,8 +24,9 @@ from cfd.forces import Reference, surface_coefficients
 from cfd.grid.plot3d import read_plot3d
 from cfd.physics.gas import PerfectGas, freestream_primitive
 from cfd.solver.steady import SteadyControl, SteadySolver
-from cfd.solver.system import BoundarySpec, FlowSystem, Numerics
+from cfd.solver.system import FlowSystem, Numerics
 from cfd.turbulence import make_model
+from cfd.verification.tmr import flat_plate_boundaries
 
 from ._cases import GRIDS
 
@@ -111,15 +112,7 @@ def uplus_profile(model, zone_prefix="x="):
     raise KeyError(f"no zone at x = {X_CF} in {TMR_FILES[model]['uplus']}: {list(zones)}")
 
 
-def plate_bcs(grid):
-    x = grid.blocks[0].xyz[0, :, 0, 0]
-    i0 = int(np.argmin(np.abs(x)))
-    assert abs(x[i0]) < 1e-12, "the plate's leading edge is not a grid node"
-    ni = len(x) - 1
-    return [BoundarySpec(0, "jmin", "symmetry", (0, i0)), BoundarySpec(0, "jmin", "adiabatic_wall", (i0, ni)),
-            BoundarySpec(0, "jmax", "outflow_pressure"), BoundarySpec(0, "imin", "farfield"),
-            BoundarySpec(0, "imax", "outflow_pressure"), BoundarySpec(0, "kmin", "symmetry"),
-            BoundarySpec(0, "kmax", "symmetry")]
+plate_bcs = flat_plate_boundaries
 
 
 class PlateSolution:

@@ -29,7 +29,8 @@ from cfd.forces import Reference, surface_coefficients
 from cfd.grid.plot3d import read_plot3d
 from cfd.physics.gas import PerfectGas, freestream_primitive
 from cfd.solver.steady import SteadyControl, SteadySolver
-from cfd.solver.system import BoundarySpec, FlowSystem, Numerics
+from cfd.solver.system import FlowSystem, Numerics
+from cfd.verification.tmr import flat_plate_boundaries
 
 from ._cases import GRIDS
 
@@ -41,10 +42,7 @@ def plate_cf(name, drop):
     x = g.blocks[0].xyz[0, :, 0, 0]
     i0 = int(np.argmin(np.abs(x)))
     assert abs(x[i0]) < 1e-12
-    ni = len(x) - 1
-    bcs = [BoundarySpec(0, "jmin", "symmetry", (0, i0)), BoundarySpec(0, "jmin", "adiabatic_wall", (i0, ni)),
-           BoundarySpec(0, "jmax", "outflow_pressure"), BoundarySpec(0, "imin", "farfield"),
-           BoundarySpec(0, "imax", "outflow_pressure"), BoundarySpec(0, "kmin", "symmetry"), BoundarySpec(0, "kmax", "symmetry")]
+    bcs = flat_plate_boundaries(g)
     gas = PerfectGas(mach=0.1, reynolds=RE)
     s = FlowSystem(g, bcs, gas, freestream_primitive(gas, 0.0, 0.0), Numerics(limiter="none", viscous=True))
     sol = SteadySolver(s, SteadyControl(max_iterations=200, residual_drop=drop, cfl_max=1e4), Reference(area=2.0))

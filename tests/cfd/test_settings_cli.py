@@ -26,21 +26,29 @@ def test_unknown_key_and_bad_values_name_the_field():
         st.from_dict({"solver": {"max_iterations": 1.5}})
 
 
+def write_bump_case(tmp_path, vtk=True):
+    """A 2D channel-bump grid and its case file (M 0.3, 60 iterations) in tmp_path; the case file path."""
+    xi = np.linspace(-1.5, 1.5, 25)
+    X, E = np.meshgrid(xi, np.linspace(0, 1, 9), indexing="ij")
+    yb = 0.05 * np.exp(-25 * X ** 2)
+    write_plot3d(tmp_path / "bump.p2d", MultiBlockGrid((extrude_2d(X, yb + (0.8 - yb) * E),)), two_d=True)
+    toml = ['[grid]\nfile = "bump.p2d"\n', '[flow]\nmach = 0.3\n', '[numerics]\nlimiter = "none"\n',
+            '[solver]\nmax_iterations = 60\nresidual_drop = 1e-6\n',
+            '[output]\nname = "bump"\n' + ("" if vtk else "vtk = false\n")]
+    for b in BCS:
+        toml.append(f'[[boundary]]\nface = "{b["face"]}"\ntype = "{b["type"]}"\n')
+    case_file = tmp_path / "case.toml"
+    case_file.write_text("\n".join(toml))
+    return case_file
+
+
 def test_settings_roundtrip():
     s = st.from_dict({"flow": {"mach": 0.2, "alpha_deg": 3}, "boundary": BCS})
     assert st.from_dict(st.to_dict(s)) == s
 
 
 def test_cli_run_writes_outputs_with_settings(tmp_path, capsys):
-    xi = np.linspace(-1.5, 1.5, 25)
-    X, E = np.meshgrid(xi, np.linspace(0, 1, 9), indexing="ij")
-    yb = 0.05 * np.exp(-25 * X ** 2)
-    write_plot3d(tmp_path / "bump.p2d", MultiBlockGrid((extrude_2d(X, yb + (0.8 - yb) * E),)), two_d=True)
-    toml = ['[grid]\nfile = "bump.p2d"\n', '[flow]\nmach = 0.3\n', '[numerics]\nlimiter = "none"\n',
-            '[solver]\nmax_iterations = 60\nresidual_drop = 1e-6\n', '[output]\nname = "bump"\n']
-    for b in BCS:
-        toml.append(f'[[boundary]]\nface = "{b["face"]}"\ntype = "{b["type"]}"\n')
-    (tmp_path / "case.toml").write_text("\n".join(toml))
+    write_bump_case(tmp_path)
     assert main(["run", str(tmp_path / "case.toml")]) == 0
     out = tmp_path / "out"
     r = read_restart(out / "bump_restart.npz")
@@ -58,16 +66,7 @@ def test_ctrl_c_writes_restart_and_resume_continues(tmp_path, monkeypatch):
     continues from that state instead of the free stream."""
     from cfd.case import Case
     from cfd.solver.steady import SteadySolver
-    xi = np.linspace(-1.5, 1.5, 25)
-    X, E = np.meshgrid(xi, np.linspace(0, 1, 9), indexing="ij")
-    yb = 0.05 * np.exp(-25 * X ** 2)
-    write_plot3d(tmp_path / "bump.p2d", MultiBlockGrid((extrude_2d(X, yb + (0.8 - yb) * E),)), two_d=True)
-    toml = ['[grid]\nfile = "bump.p2d"\n', '[flow]\nmach = 0.3\n', '[numerics]\nlimiter = "none"\n',
-            '[solver]\nmax_iterations = 60\nresidual_drop = 1e-6\n', '[output]\nname = "bump"\nvtk = false\n']
-    for b in BCS:
-        toml.append(f'[[boundary]]\nface = "{b["face"]}"\ntype = "{b["type"]}"\n')
-    case_file = tmp_path / "case.toml"
-    case_file.write_text("\n".join(toml))
+    case_file = write_bump_case(tmp_path, vtk=False)
     step = SteadySolver.step
 
     def interrupted_step(self, Rv):

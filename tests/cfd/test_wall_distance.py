@@ -32,6 +32,7 @@ from cfd.grid.plot3d import read_plot3d
 from cfd.solver.system import BoundarySpec
 from cfd.turbulence import wall_distance, wall_triangles
 from cfd.turbulence.wall_distance import point_triangle_distance
+from cfd.verification.tmr import flat_plate_boundaries
 
 from ._cases import AIRFOIL_BCS, GRIDS, coarsen
 
@@ -42,10 +43,7 @@ def test_flat_plate_height_and_leading_edge():
     x = g.blocks[0].xyz[0, :, 0, 0]
     i0 = int(np.argmin(np.abs(x)))
     ni = len(x) - 1
-    bcs = [BoundarySpec(0, "jmin", "symmetry", (0, i0)), BoundarySpec(0, "jmin", "adiabatic_wall", (i0, ni)),
-           BoundarySpec(0, "jmax", "outflow_pressure"), BoundarySpec(0, "imin", "farfield"),
-           BoundarySpec(0, "imax", "outflow_pressure"), BoundarySpec(0, "kmin", "symmetry"),
-           BoundarySpec(0, "kmax", "symmetry")]
+    bcs = flat_plate_boundaries(g)
     d = wall_distance(g, bcs)[0]
     c = cell_centres(g.blocks[0].xyz)
     xc, zc = c[0], c[2]
