@@ -45,13 +45,13 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ..numerics.roe import dissipation_matrix, flux_jacobian
-from .planes import PlaneRestriction, plane_ids
+from .planes import PlanePreconditioner, line_ids, plane_ids
 from .system import _sl
 
 log = logging.getLogger(__name__)
 
 NV = 5
-PRECONDITIONERS = ("ilu", "planes")
+PRECONDITIONERS = ("ilu", "planes", "planes_lines")
 
 
 def fgmres(op, b, prec, tol, maxiter):
@@ -123,11 +123,12 @@ class ImplicitOperator:
         Relative linear residual below which a reused factorisation is accepted.
     max_refine : int
         Refinement steps with a reused factorisation before refactorising.
-    preconditioner : {"ilu", "planes"}
+    preconditioner : {"ilu", "planes", "planes_lines"}
         Of GMRES (``"gmres"``) and of the Newton-Krylov solve: ``"ilu"`` an incomplete LU
         of the current matrix (``"gmres"``; the Newton-Krylov solve then uses the full
         LU), ``"planes"`` the LU of the couplings inside the grid planes normal to
-        ``plane_axis`` (:mod:`cfd.solver.planes`).
+        ``plane_axis`` (:mod:`cfd.solver.planes`), ``"planes_lines"`` that followed by
+        the LU of the lines along ``plane_axis`` (thin cells along that axis).
     gmres_iterations : int
         Largest number of GMRES iterations of one solve with ``"planes"`` (the step
         takes the best iterate; an inexact solve is what defect correction needs).
@@ -158,10 +159,12 @@ class ImplicitOperator:
         self.stats = {"factorisations": 0, "krylov_iterations": 0, "solves": 0}
         self._build_pattern()
         self.planes = None
-        if preconditioner == "planes":
+        if preconditioner in ("planes", "planes_lines"):
             self.plane = plane_ids(system, self.gpad, plane_axis)
-            self.planes = PlaneRestriction(self.plane, len(self.comp))
-            log.info("plane preconditioner: %d planes normal to axis %d", int(self.plane.max()) + 1, plane_axis)
+            line = line_ids(system, self.gpad, plane_axis) if preconditioner == "planes_lines" else None
+            self.planes = PlanePreconditioner(self.plane, len(self.comp), line)
+            log.info("plane preconditioner: %d planes normal to axis %d%s", int(self.plane.max()) + 1, plane_axis,
+                     "" if line is None else f", {int(line.max()) + 1} lines along it")
 
     def _build_pattern(self):
         s = self.sys
@@ -363,7 +366,7 @@ class ImplicitOperator:
         info = ""
         for attempt in range(2):
             M = self._preconditioner(A)
-            x, k, ok = fgmres(op, b, M.solve, tol, maxiter)
+            x, k, ok = fgmres(op, b, M.apply(A) if self.planes is not None else M.solve, tol, maxiter)
             self.stats["krylov_iterations"] += k
             if ok:
                 break
@@ -421,7 +424,7 @@ class ImplicitOperator:
             return out, "lu"
         if self.planes is not None:
             M = self._preconditioner(A)
-            x, k, ok = fgmres(lambda v: A @ v, b, M.solve, self.gmres_tol, self.gmres_iterations)
+            x, k, ok = fgmres(lambda v: A @ v, b, M.apply(A), self.gmres_tol, self.gmres_iterations)
             self.stats["krylov_iterations"] += k
             out[:, c] = x.reshape(-1, len(c))
             return out, f"gmres-planes({k}{'' if ok else ', inexact'})"

@@ -21,10 +21,29 @@ block or across a block interface); the planes are the connected components of
 that graph.  A 2D grid (one cell along ``axis``) is a single plane: the
 preconditioner is then the exact LU.
 
+Planes and lines (:class:`PlanePreconditioner` with ``lines=True``, the
+``"planes_lines"`` preconditioner): where the grid is thin along ``axis`` the
+dropped couplings are the strong ones, and the plane Jacobi method alone is weak.
+On the SACCON that is the tip: the cells next to the tip cap are 60-100 um across
+in the spanwise direction and millimetres tall, and on the coarse half span at
+alpha 10 deg (CFL 100, session 5) GMRES(20) with the planes alone reached a
+relative linear residual of only 1.3e-2, its worst cells in the tip vortex.  A
+second, multiplicative stage solves the lines along ``axis`` exactly (the
+connected components of the ``axis`` faces: block-tridiagonal systems, whose LU
+has no fill) on the residual the plane solve leaves:
+
+    z = P^-1 v,   z <- z + L^-1 (v - A z),
+
+which is one alternating-direction sweep of block (plane, then line) Gauss-Seidel
+on the two splittings, a fixed linear operator and so a valid right
+preconditioner of GMRES.  On the same state it reached 8.4e-4 in 6 iterations
+(0.8 s against 2.6 s).
+
 References
 ----------
 Y. Saad, Iterative Methods for Sparse Linear Systems, 2nd ed., SIAM, 2003,
-Sec. 10.2 (block Jacobi preconditioners) and Alg. 9.5 (right-preconditioned GMRES).
+Sec. 10.2 (block Jacobi preconditioners), Sec. 12.3 (multiplicative combinations
+of preconditioners) and Alg. 9.5 (right-preconditioned GMRES).
 D. J. Mavriplis, "Multigrid strategies for viscous flow solvers on anisotropic
 unstructured meshes", J. Comput. Phys. 145 (1998) 141-165 (implicit solution
 along the strongly coupled directions of stretched grids).
@@ -37,6 +56,31 @@ import scipy.sparse.csgraph as csgraph
 import scipy.sparse.linalg as spla
 
 from .system import _sl
+
+
+def _components(system, gpad, axes):
+    """Connected components of the graph of the cell faces along ``axes`` (ncells,) int."""
+    rows, cols = [], []
+    for b, shp in enumerate(system.cell_shapes):
+        for d in axes:
+            n = shp[d]
+            other = [slice(2, -2)] * 3
+            other[d] = slice(None)
+            G = gpad[b][tuple(other)]
+            iL, iR = G[_sl(3, d, 1, n + 2)], G[_sl(3, d, 2, n + 3)]
+            m = (iL >= 0) & (iR >= 0)
+            rows.append(iL[m])
+            cols.append(iR[m])
+    N = system.ncells
+    r = np.concatenate(rows) if rows else np.zeros(0, int)
+    c = np.concatenate(cols) if cols else np.zeros(0, int)
+    g = sp.coo_matrix((np.ones(r.size), (r, c)), shape=(N, N))
+    return csgraph.connected_components(g, directed=False)[1]
+
+
+def _check_axis(axis):
+    if axis not in (0, 1, 2):
+        raise ValueError(f"plane axis = {axis!r}: must be 0 (i), 1 (j) or 2 (k)")
 
 
 def plane_ids(system, gpad, axis=2):
@@ -56,26 +100,15 @@ def plane_ids(system, gpad, axis=2):
     ndarray, shape (ncells,)
         Connected components of the face graph without the ``axis`` faces.
     """
-    if axis not in (0, 1, 2):
-        raise ValueError(f"plane axis = {axis!r}: must be 0 (i), 1 (j) or 2 (k)")
-    rows, cols = [], []
-    for b, shp in enumerate(system.cell_shapes):
-        for d in range(3):
-            if d == axis:
-                continue
-            n = shp[d]
-            other = [slice(2, -2)] * 3
-            other[d] = slice(None)
-            G = gpad[b][tuple(other)]
-            iL, iR = G[_sl(3, d, 1, n + 2)], G[_sl(3, d, 2, n + 3)]
-            m = (iL >= 0) & (iR >= 0)
-            rows.append(iL[m])
-            cols.append(iR[m])
-    N = system.ncells
-    r = np.concatenate(rows) if rows else np.zeros(0, int)
-    c = np.concatenate(cols) if cols else np.zeros(0, int)
-    g = sp.coo_matrix((np.ones(r.size), (r, c)), shape=(N, N))
-    return csgraph.connected_components(g, directed=False)[1]
+    _check_axis(axis)
+    return _components(system, gpad, [d for d in range(3) if d != axis])
+
+
+def line_ids(system, gpad, axis=2):
+    """Line number of every cell, (ncells,) int: the connected components of the faces
+    along ``axis`` only (grid lines in that direction, continued across block interfaces)."""
+    _check_axis(axis)
+    return _components(system, gpad, [axis])
 
 
 def factorise(A):
@@ -118,3 +151,54 @@ class PlaneRestriction:
     def factorise(self, A, same_pattern=False):
         """LU of the in-plane part of A (see :meth:`restrict`)."""
         return factorise(self.restrict(A, same_pattern))
+
+
+class PlaneFactors:
+    """Factors of one matrix for :class:`PlanePreconditioner`: ``apply(A)`` gives the
+    preconditioner ``v -> M^-1 v`` to use with the current matrix A (which the
+    multiplicative line stage needs; the factors may be of an earlier matrix)."""
+
+    def __init__(self, plane_lu, line_lu=None):
+        self.plane_lu, self.line_lu = plane_lu, line_lu
+
+    def apply(self, A):
+        P = self.plane_lu.solve
+        if self.line_lu is None:
+            return P
+        L = self.line_lu.solve
+
+        def two_stage(v):
+            z = P(v)
+            z += L(v - A @ z)
+            return z
+        return two_stage
+
+
+class PlanePreconditioner:
+    """The plane (and optionally line) preconditioner of matrices of one sparsity pattern.
+
+    Parameters
+    ----------
+    plane : ndarray, shape (ncells,)
+        Plane number per cell (:func:`plane_ids`).
+    block : int
+        Unknowns per cell.
+    line : ndarray, shape (ncells,), optional
+        Line number per cell (:func:`line_ids`): adds the multiplicative line stage
+        (see the module docstring).
+    """
+
+    def __init__(self, plane, block, line=None):
+        self.plane_ids = np.asarray(plane)
+        self.line_ids = None if line is None else np.asarray(line)
+        self._planes = PlaneRestriction(plane, block)
+        self._lines = None if line is None else PlaneRestriction(line, block)
+
+    def scalar(self):
+        """The same preconditioner for one unknown per cell (the turbulence equations)."""
+        return PlanePreconditioner(self.plane_ids, 1, self.line_ids)
+
+    def factorise(self, A, same_pattern=False):
+        """:class:`PlaneFactors` of A (see :meth:`PlaneRestriction.restrict`)."""
+        return PlaneFactors(self._planes.factorise(A, same_pattern),
+                            None if self._lines is None else self._lines.factorise(A, same_pattern))

@@ -49,12 +49,12 @@ class SteadyControl:
     """Controller settings (see :class:`cfd.settings.SolverSettings` for meanings).
 
     The linear-solver fields after ``krylov_iterations`` are Python-API only:
-    ``preconditioner`` ("ilu" or "planes", :class:`cfd.solver.implicit.ImplicitOperator`),
+    ``preconditioner`` ("ilu", "planes" or "planes_lines", :class:`cfd.solver.implicit.ImplicitOperator`),
     ``gmres_tol`` and ``gmres_iterations`` (relative tolerance and largest iteration
     count of one GMRES solve with the plane preconditioner), ``refactor_every`` (age
-    limit of reused factors).  With ``preconditioner="planes"`` the turbulence
-    equations are solved by GMRES preconditioned by the LU of their in-plane part
-    too (:meth:`SteadySolver._turbulence_update`).
+    limit of reused factors).  With ``preconditioner="planes"`` (or "planes_lines") the
+    turbulence equations are solved by GMRES preconditioned by the LU of their in-plane
+    part (and lines) too (:meth:`SteadySolver._turbulence_update`).
 
     ``local_cfl`` (Python API) turns on the per-cell CFL reduction of
     :meth:`SteadySolver._update_local_cfl`: a cell whose mean-flow update had to be
@@ -246,9 +246,8 @@ class SteadySolver:
         if self.op.planes is None:
             return self.top.solve(self.W, diag, rhs)
         from .implicit import fgmres
-        from .planes import PlaneRestriction
         if self._tplanes is None:
-            self._tplanes = PlaneRestriction(self.op.plane, 1)
+            self._tplanes = self.op.planes.scalar()
             self._tlu, self._tlu_age = [None] * rhs.shape[1], self.ctl.refactor_every
         out = np.empty_like(rhs)
         jac = self.top.source_jacobian()
@@ -259,7 +258,7 @@ class SteadySolver:
             for attempt in range(2):
                 if fresh or attempt or self._tlu[j] is None:
                     self._tlu[j] = self._tplanes.factorise(A)
-                x, k, ok = fgmres(lambda v: A @ v, b, self._tlu[j].solve, self.ctl.gmres_tol,
+                x, k, ok = fgmres(lambda v: A @ v, b, self._tlu[j].apply(A), self.ctl.gmres_tol,
                                   self.ctl.gmres_iterations)
                 if ok or fresh or attempt:
                     break
