@@ -423,11 +423,21 @@ class ImplicitOperator:
             out[:, c] = x.reshape(-1, len(c))
             return out, "lu"
         if self.planes is not None:
-            M = self._preconditioner(A)
-            x, k, ok = fgmres(lambda v: A @ v, b, M.apply(A), self.gmres_tol, self.gmres_iterations)
-            self.stats["krylov_iterations"] += k
+            info = ""
+            for attempt in range(2):
+                fresh = self._lu is None or self._lu_age >= self.refactor_every
+                M = self._preconditioner(A)
+                x, k, ok = fgmres(lambda v: A @ v, b, M.apply(A), self.gmres_tol, self.gmres_iterations)
+                self.stats["krylov_iterations"] += k
+                if ok or fresh:
+                    break
+                # factors of an earlier matrix that no longer precondition this one: renew them
+                # and solve again (on the SACCON tip at CFL 100 the inexact solves of stale
+                # factors fed a growing oscillation, session 5)
+                self._lu_age = self.refactor_every
+                info = ", refactor"
             out[:, c] = x.reshape(-1, len(c))
-            return out, f"gmres-planes({k}{'' if ok else ', inexact'})"
+            return out, f"gmres-planes({k}{info}{'' if ok else ', inexact'})"
         ilu = spla.spilu(A, drop_tol=1e-5, fill_factor=4, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
                          options={"SymmetricMode": True})
         M = spla.LinearOperator(A.shape, ilu.solve)

@@ -162,20 +162,27 @@ def saccon_reference(span: str = "half") -> Reference:
 def saccon_control(max_iterations: int = 400, residual_drop: float = 1e-5, force_tolerance: float = 1e-4,
                    **kw) -> SteadyControl:
     """The controller for the SACCON grids: defect correction with GMRES preconditioned by the
-    LU of the in-plane couplings (:mod:`cfd.solver.planes`), CFL 1 growing by 1.2 per
-    iteration to 100, with the per-cell CFL reduction where an update is clipped
-    (``local_cfl``, see :class:`cfd.solver.steady.SteadyControl`); stop on a residual drop of
-    ``residual_drop`` or CL, CD, Cm steady to ``force_tolerance`` over 30 iterations.
+    LU of the in-plane couplings followed by the LU of the spanwise lines
+    (``preconditioner="planes_lines"``, :mod:`cfd.solver.planes`), the factors renewed every
+    second iteration (and at once when GMRES misses its tolerance with older ones), CFL 1
+    growing by 1.2 per iteration to 100, with the per-cell CFL reduction where an update is
+    clipped (``local_cfl``, see :class:`cfd.solver.steady.SteadyControl`); stop on a residual
+    drop of ``residual_drop`` or CL, CD, Cm steady to ``force_tolerance`` over 30 iterations.
 
-    Measured on the coarse half span at alpha 10 deg (session 4): with CFL 20 and no local
-    reduction the friction drag was still falling after 150 iterations; with CFL 100 it
-    reaches its level in about 40, after which cells at the tip's leading-edge corner need the
-    local reduction (at CFL 500 they did even with it).  Keywords override any
+    Measured on the coarse half span at alpha 10 deg.  Session 4: with CFL 20 the friction
+    drag was still falling after 150 iterations; with CFL 100 it reaches its level in about
+    40.  Session 5: with the factors reused for 10 iterations, an odd-even pattern grew from
+    about iteration 45 in the thin cells next to the tip plane (u from -1.8 to 4 times the
+    free stream between neighbours), whatever the limiter, the local CFL reduction, the
+    first-order regions or a tighter GMRES tolerance (1e-3 with 60 iterations); at CFL 5 it
+    did not grow, and with factors at most 2 iterations old it did not appear at CFL 100 or
+    1000.  The plane-only preconditioner reached a relative linear residual of 1.3e-2 in 20
+    GMRES iterations on that state, planes and lines 8e-4 in 6.  Keywords override any
     :class:`SteadyControl` field."""
     base = dict(cfl_start=1.0, cfl_growth=1.2, cfl_max=100.0, max_iterations=max_iterations,
                 residual_drop=residual_drop, force_tolerance=force_tolerance, force_window=30,
                 stop_on="either" if force_tolerance > 0 else "residual", linear_solver="gmres",
-                preconditioner="planes", gmres_tol=0.05, gmres_iterations=20, refactor_every=10,
+                preconditioner="planes_lines", gmres_tol=0.05, gmres_iterations=20, refactor_every=2,
                 local_cfl=True)
     base.update(kw)
     return SteadyControl(**base)

@@ -83,3 +83,27 @@ def test_planes_lines_gmres_agrees_with_lu():
     U_lu, _ = _bump3d()
     U, res = _bump3d(linear_solver="gmres", preconditioner="planes_lines", gmres_tol=1e-10, gmres_iterations=60)
     assert np.abs(U - U_lu).max() < 1e-7 * np.abs(U_lu).max()
+
+
+def test_stale_plane_factors_are_renewed_when_gmres_misses_its_tolerance():
+    """ImplicitOperator.solve with the plane preconditioner: factors younger than
+    ``refactor_every`` are reused while GMRES reaches its tolerance with them; for a matrix
+    they no longer precondition (here the diagonal changed by 1e4) they are renewed at once."""
+    from cfd.solver.implicit import ImplicitOperator
+    s = _thin_k_system()
+    W = s.new_state()
+    s.fill_ghosts(W)
+    lam = s.to_vector([x[None] for x in s.spectral_radius(W)])[:, 0]
+    rhs = np.random.default_rng(2).standard_normal((s.ncells, 5))
+    op = ImplicitOperator(s, "gmres", preconditioner="planes_lines", gmres_tol=1e-6, gmres_iterations=20,
+                          refactor_every=10)
+    A1 = op.assemble(W, lam / 10.0)
+    x, info = op.solve(A1, rhs)
+    assert op.stats["factorisations"] == 1 and "refactor" not in info
+    x, info = op.solve(op.assemble(W, lam / 10.0 * 1.001), rhs)        # nearly the same matrix: reused
+    assert op.stats["factorisations"] == 1 and "refactor" not in info and "inexact" not in info
+    A3 = op.assemble(W, lam / 1e5)                                      # CFL 10 -> 1e5
+    x, info = op.solve(A3, rhs)
+    assert op.stats["factorisations"] == 2 and "refactor" in info
+    r = A3 @ x[:, op.comp].reshape(-1) - rhs[:, op.comp].reshape(-1)
+    assert ("inexact" in info) or np.linalg.norm(r) <= 1.01e-6 * np.linalg.norm(rhs)
