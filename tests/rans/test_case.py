@@ -96,11 +96,11 @@ def test_first_implicit_iterations_on_small_grid():
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="issue 5: on the coarse SACCON grid the mean-flow residual does not drop "
-                                       "below 1e-3 (clipped updates in the tip vortex every 10-20 iterations; "
-                                       "README, docs/cfd.md)")
+@pytest.mark.xfail(strict=True, reason="issue 5: on the coarse SACCON grid the forces converge (291 iterations, "
+                                       "session 5) but the residual stalls near 8e-3, concentrated on the sharp "
+                                       "leading-edge wall cells (README, docs/cfd.md)")
 def test_coarse_grid_bsl_alpha10_lift():
-    """The case of the benchmark (about 15 minutes): converged (the stop rule of saccon_control and
+    """The case of the benchmark (about 13 minutes): converged (the stop rule of saccon_control and
     a mean-flow residual 3 orders down), CL near the thesis' linear range (the thesis's
     CL(12.5 deg) = 0.541 with CL linear to 13 deg gives about 0.43 at 10 deg)."""
     sol = saccon_solver(alpha_deg=10.0)
