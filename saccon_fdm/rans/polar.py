@@ -20,7 +20,9 @@ A diverged angle (:class:`cfd.solver.steady.DivergenceError`) is recorded with
 
 Warm start (``PolarSettings.warm_start``): each angle starts from the last converged state of
 this run (the padded primitive arrays of :meth:`cfd.solver.steady.SteadySolver.initialise`; the
-new solver's boundary conditions refill the ghosts).  The residual drop is then measured from
+new solver's boundary conditions refill the ghosts).  A converged angle resumed from the CSV
+counts as well when its restart file is in the fields directory: a rerun of the unconverged
+angles then starts each from its converged neighbour.  The residual drop is then measured from
 the warm start's first residual, which is smaller than a free-stream start's, so the same
 ``residual_drop`` is a stricter criterion; use it with force convergence or a fixed
 iteration count.
@@ -364,11 +366,22 @@ def _set_max_iterations(solver, n):
 
 
 def _warm_start(solver, state):
-    """Initialise ``solver`` from a copy of ``state`` when the shapes agree; True if done."""
+    """Initialise ``solver`` from a copy of ``state`` (padded arrays, or the Path of a restart
+    file) when the shapes agree; True if done."""
     init = getattr(solver, "initialise", None)
     system = getattr(solver, "system", None) or getattr(solver, "sys", None)
     if state is None or init is None or system is None:
         return False
+    if isinstance(state, Path):
+        from cfd.io.restart import load_into, read_restart
+        init()
+        try:
+            load_into(system, solver.W, read_restart(state))
+        except (ValueError, KeyError, OSError) as e:
+            log.warning("warm start from %s skipped: %s", state, e)
+            init()
+            return False
+        return True
     shapes = [(system.nvar,) + tuple(s) for s in system.pad_shapes]
     if [w.shape for w in state] != shapes:
         log.warning("warm start skipped: the previous state has other shapes")
@@ -458,6 +471,10 @@ def run_polar(settings: PolarSettings, alphas_deg, csv_path, solver_factory=None
             log.info("alpha %g deg: in %s already (%s)", a, path, old["reason"])
             out.rows.append(old)
             out.resumed.append(a)
+            if settings.warm_start and fields is not None and _truthy(old["converged"]):
+                rst = Path(fields.directory) / f"{polar_stem(settings, a)}_restart.npz"
+                if rst.exists():
+                    state = rst
             if fields is not None and fields.wants(a):
                 drawn = _redraw(settings, a, fields, factory)
                 if drawn:

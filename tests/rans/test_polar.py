@@ -238,6 +238,44 @@ def test_naca_polar_with_fields_and_restart(tmp_path):
     assert res.resumed == [0.0, 4.0] and calls == [4.0] and res.fields[4.0]["cp"].exists()
 
 
+def test_warm_start_from_the_restart_of_a_resumed_converged_angle(tmp_path):
+    """A rerun with warm start: the angle after a converged, resumed one starts from that
+    angle's restart file (its interior state exactly)."""
+    from cfd.io.restart import read_restart
+
+    settings = PolarSettings(max_iterations=2, warm_start=True)
+    fields = FieldsRequest(tmp_path / "fields", alphas_deg=(4.0,), stations=(0.5,))
+    csv = tmp_path / "n.csv"
+    run_polar(settings, [4.0], csv, _naca_factory([]), fields=fields, plot=False)
+    rst = tmp_path / "fields" / "sle_coarse_bsl_M0.17_a4_restart.npz"
+    assert rst.exists()
+    # 2 iterations do not converge: mark the row converged, as a longer run would have left it
+    text = csv.read_text()
+    assert ",False," in text
+    csv.write_text(text.replace(",False,", ",True,"))
+    started = {}
+
+    def factory(alpha_deg, **kw):
+        sol = _naca_factory([])(alpha_deg, **kw)
+        run = sol.run
+
+        def recording_run(callback=None):
+            if sol.W is None:
+                sol.initialise()
+            started[alpha_deg] = [sol.sys.interior(sol.W, b).copy() for b in range(len(sol.W))]
+            return run(callback)
+        sol.run = recording_run
+        return sol
+    res = run_polar(settings, [4.0, 6.0], csv, factory, fields=fields, plot=False)
+    assert res.resumed == [4.0] and res.ran == [6.0]
+    saved = read_restart(rst)["W"]
+    assert all(np.array_equal(a, b) for a, b in zip(started[6.0], saved))
+    # without warm start the 6 deg angle starts from the free stream
+    started.clear()
+    run_polar(PolarSettings(max_iterations=2), [4.0, 7.0], csv, factory, fields=fields, plot=False)
+    assert not np.array_equal(started[7.0][0], saved[0])
+
+
 # ----------------------------------------------------------------------------- CLI
 def test_cli_bad_alpha_exits_2(tmp_path, capsys):
     from saccon_fdm.cli.main import main
