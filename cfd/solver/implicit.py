@@ -162,7 +162,7 @@ class ImplicitOperator:
         if preconditioner in ("planes", "planes_lines"):
             self.plane = plane_ids(system, self.gpad, plane_axis)
             line = line_ids(system, self.gpad, plane_axis) if preconditioner == "planes_lines" else None
-            self.planes = PlanePreconditioner(self.plane, len(self.comp), line)
+            self.planes = PlanePreconditioner(self.plane, len(self.comp), line, getattr(system, "nthreads", 1))
             log.info("plane preconditioner: %d planes normal to axis %d%s", int(self.plane.max()) + 1, plane_axis,
                      "" if line is None else f", {int(line.max()) + 1} lines along it")
 

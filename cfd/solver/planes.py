@@ -148,9 +148,57 @@ class PlaneRestriction:
         keep, indices, indptr = self._pattern
         return sp.csc_matrix((A.data[keep], indices, indptr), shape=A.shape)
 
-    def factorise(self, A, same_pattern=False):
-        """LU of the in-plane part of A (see :meth:`restrict`)."""
-        return factorise(self.restrict(A, same_pattern))
+    def factorise(self, A, same_pattern=False, threads=1):
+        """LU of the in-plane part of A (see :meth:`restrict`); with ``threads`` > 1 the
+        planes are split into that many groups factorised side by side (:class:`GroupedLU`)."""
+        B = self.restrict(A, same_pattern)
+        if threads > 1 and int(self.plane.max(initial=0)) >= 1:
+            return GroupedLU(B, self.plane, threads)
+        return factorise(B)
+
+
+class GroupedLU:
+    """Sparse LU of a block-diagonal matrix (independent planes or lines), the blocks split
+    into ``threads`` groups of about equal size that are factorised and solved in a thread
+    pool.  SuperLU releases the GIL in its factorisation and solves (measured: the main
+    thread kept running through a factorisation), so the groups run in parallel on a machine
+    with free cores.  ``solve`` gives the same result as the LU of the whole matrix, to
+    round-off (the fill orderings of the groups differ).
+
+    Parameters
+    ----------
+    B : scipy.sparse matrix, shape (N, N)
+        Block diagonal by ``block_of`` (no entry couples two blocks).
+    block_of : ndarray, shape (N,)
+        Block (plane or line) number of every unknown.
+    threads : int
+    """
+
+    def __init__(self, B, block_of, threads):
+        from cfd.solver.system import _pool
+        nb = int(block_of.max()) + 1
+        size = np.bincount(block_of, minlength=nb)
+        group = np.zeros(nb, dtype=np.int64)
+        load = np.zeros(threads)
+        for b in np.argsort(size)[::-1]:                       # largest first, to the lightest group
+            g = int(np.argmin(load))
+            group[b] = g
+            load[g] += size[b]
+        g_of = group[block_of]
+        B = B.tocsr()
+        self.index = [np.flatnonzero(g_of == g) for g in range(threads) if np.any(g_of == g)]
+        subs = [B[ix][:, ix].tocsc() for ix in self.index]
+        self._pool = _pool(len(self.index))
+        self.lus = list(self._pool.map(factorise, subs))
+        self.shape = B.shape
+
+    def solve(self, v):
+        out = np.empty(self.shape[0])
+
+        def one(k):
+            out[self.index[k]] = self.lus[k].solve(np.ascontiguousarray(v[self.index[k]]))
+        list(self._pool.map(one, range(len(self.index))))
+        return out
 
 
 class PlaneFactors:
@@ -186,19 +234,25 @@ class PlanePreconditioner:
     line : ndarray, shape (ncells,), optional
         Line number per cell (:func:`line_ids`): adds the multiplicative line stage
         (see the module docstring).
+    threads : int
+        Worker threads of the factorisations and solves (:class:`GroupedLU`); 1: one LU
+        of all planes.
     """
 
-    def __init__(self, plane, block, line=None):
+    def __init__(self, plane, block, line=None, threads=1):
+        if not (isinstance(threads, int) and threads >= 1):
+            raise ValueError(f"threads = {threads!r}: must be an integer >= 1")
         self.plane_ids = np.asarray(plane)
         self.line_ids = None if line is None else np.asarray(line)
+        self.threads = threads
         self._planes = PlaneRestriction(plane, block)
         self._lines = None if line is None else PlaneRestriction(line, block)
 
     def scalar(self):
         """The same preconditioner for one unknown per cell (the turbulence equations)."""
-        return PlanePreconditioner(self.plane_ids, 1, self.line_ids)
+        return PlanePreconditioner(self.plane_ids, 1, self.line_ids, self.threads)
 
     def factorise(self, A, same_pattern=False):
         """:class:`PlaneFactors` of A (see :meth:`PlaneRestriction.restrict`)."""
-        return PlaneFactors(self._planes.factorise(A, same_pattern),
-                            None if self._lines is None else self._lines.factorise(A, same_pattern))
+        return PlaneFactors(self._planes.factorise(A, same_pattern, self.threads),
+                            None if self._lines is None else self._lines.factorise(A, same_pattern, self.threads))

@@ -95,7 +95,9 @@ class Numerics:
     unlimited correction drove omega to zero next to the wall (issue 5 note)."""
     threads: int = field(default=1, kw_only=True)
     """Worker threads for the residual's face chunks; 0 = one per available core
-    (:func:`default_threads`).  Results do not depend on it (bit for bit).  The default
+    (:func:`default_threads`).  The residual does not depend on it (bit for bit); the plane
+    preconditioners (:class:`cfd.solver.planes.GroupedLU`) factorise groups of planes in
+    these threads too, which changes the linear solves to round-off only.  The default
     is 1 because on the 2-vCPU development machine a second thread gives no gain (two
     independent processes there each run at half speed: the vCPUs do not add throughput
     for this memory-bound work); set 0 or N on a machine with real cores."""

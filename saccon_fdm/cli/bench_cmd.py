@@ -20,6 +20,7 @@ def add_parser(sub) -> None:
     p.add_argument("--level", default="coarse", help="rans: grid level")
     p.add_argument("--model", default="bsl", help="rans: turbulence model")
     p.add_argument("--max-iterations", type=int, default=400, help="rans: iteration limit")
+    p.add_argument("--threads", type=int, default=1, help="rans: worker threads (residual, plane LUs); 0 = one per core")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_bench)
 
@@ -28,7 +29,10 @@ def _bench(args) -> int:
     if args.what == "rans":
         from saccon_fdm.rans.bench import format_bench, run_bench
 
-        info = run_bench(args.alpha, args.level, args.model, args.config, max_iterations=args.max_iterations)
+        if args.threads < 0:
+            raise SystemExit(f"saccon-fdm bench: --threads = {args.threads}: must be >= 0 (0 = one per core)")
+        info = run_bench(args.alpha, args.level, args.model, args.config, max_iterations=args.max_iterations,
+                         threads=args.threads)
         emit(info, args.json, format_bench(info))
         return 0
     if args.what == "tables":

@@ -1,6 +1,6 @@
 """Benchmark: one steady RANS case of the SACCON (issue 5).
 
-Run ``python -m saccon_fdm.rans.bench [--alpha 10] [--level coarse] [--model bsl]`` (or
+Run ``python -m saccon_fdm.rans.bench [--alpha 10] [--level coarse] [--model bsl] [--threads N]`` (or
 ``saccon-fdm bench rans``); prints the set-up time (grid, metrics, exact wall distance), the
 iterations, the wall time, the time per iteration, whether it converged (residual drop or CL,
 CD, Cm steady over the window of :func:`saccon_fdm.rans.saccon_control`) and the full-aircraft
@@ -17,7 +17,7 @@ __all__ = ["run_bench", "main"]
 
 
 def run_bench(alpha_deg=10.0, level="coarse", model="bsl", config="sle", mach=0.17, reynolds=1.6e6,
-              max_iterations=400, callback=None) -> dict:
+              max_iterations=400, callback=None, threads=1) -> dict:
     """Build and run one case; returns the figures as a dict (see the module docstring)."""
     import numpy as np
 
@@ -25,7 +25,7 @@ def run_bench(alpha_deg=10.0, level="coarse", model="bsl", config="sle", mach=0.
 
     t0 = time.perf_counter()
     sol = saccon_solver(config, level, "half", alpha_deg, 0.0, mach, reynolds, model,
-                        control=saccon_control(max_iterations=max_iterations))
+                        control=saccon_control(max_iterations=max_iterations), threads=threads)
     setup = time.perf_counter() - t0
     res = sol.run(callback)
     n = max(res.iterations, 1)
@@ -56,8 +56,10 @@ def main(argv=None):
     p.add_argument("--model", default="bsl")
     p.add_argument("--config", default="sle")
     p.add_argument("--max-iterations", type=int, default=400)
+    p.add_argument("--threads", type=int, default=1, help="worker threads (residual, plane LUs); 0 = one per core")
     a = p.parse_args(argv)
-    print(format_bench(run_bench(a.alpha, a.level, a.model, a.config, max_iterations=a.max_iterations)))
+    print(format_bench(run_bench(a.alpha, a.level, a.model, a.config, max_iterations=a.max_iterations,
+                                 threads=a.threads)))
     return 0
 
 

@@ -269,7 +269,7 @@ def saccon_solver(config: str = "sle", level="coarse", span: str = "half", alpha
                   beta_deg: float = 0.0, mach: float = 0.17, reynolds: float = 1.6e6, model: str = "bsl",
                   delta_ail_deg: float = 0.0, control: SteadyControl | None = None,
                   grid: SacconGrid | None = None, limiter: str = "van_albada",
-                  corner_radius: float = 0.02) -> SacconSteadySolver:
+                  corner_radius: float = 0.02, threads: int = 1) -> SacconSteadySolver:
     """Build (not run) the steady RANS solver of one SACCON case.
 
     Parameters
@@ -281,6 +281,9 @@ def saccon_solver(config: str = "sle", level="coarse", span: str = "half", alpha
     grid : SacconGrid, optional
         A grid built earlier (reused across a polar); it must match config, level, span and
         delta_ail_deg.
+    threads : int
+        Worker threads of the residual and of the plane factorisations (``Numerics.threads``;
+        0 = one per core).  The results do not depend on it beyond round-off.
 
     Returns
     -------
@@ -302,7 +305,7 @@ def saccon_solver(config: str = "sle", level="coarse", span: str = "half", alpha
         _check_grid(grid, st)
     gas = PerfectGas(mach=mach, reynolds=st.reynolds_per_metre)
     system = FlowSystem(grid.grid, boundary_specs(grid), gas, freestream_primitive(gas, st.alpha, st.beta),
-                        Numerics(limiter=limiter, viscous=True), turbulence=make_model(model))
+                        Numerics(limiter=limiter, viscous=True, threads=threads), turbulence=make_model(model))
     corner = tip_corner_cells(system, grid, corner_radius) if corner_radius > 0 else None
     if corner is not None:
         system.set_first_order(corner)

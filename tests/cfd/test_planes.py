@@ -107,3 +107,26 @@ def test_stale_plane_factors_are_renewed_when_gmres_misses_its_tolerance():
     assert op.stats["factorisations"] == 2 and "refactor" in info
     r = A3 @ x[:, op.comp].reshape(-1) - rhs[:, op.comp].reshape(-1)
     assert ("inexact" in info) or np.linalg.norm(r) <= 1.01e-6 * np.linalg.norm(rhs)
+
+
+@pytest.mark.parametrize("lines", [False, True])
+def test_grouped_plane_factors_solve_as_the_single_lu(lines):
+    """GroupedLU (planes factorised in 2 and 3 thread groups) gives the solve of the one LU of
+    all planes to round-off, for the mean flow (5 unknowns per cell) and the scalar form."""
+    from cfd.solver.implicit import ImplicitOperator
+    from cfd.solver.planes import GroupedLU, PlanePreconditioner
+    s = _thin_k_system()
+    W = s.new_state()
+    s.fill_ghosts(W)
+    lam = s.to_vector([x[None] for x in s.spectral_radius(W)])[:, 0]
+    op = ImplicitOperator(s, "gmres", preconditioner="planes_lines" if lines else "planes")
+    A = op.assemble(W, lam / 10.0)
+    v = np.random.default_rng(3).standard_normal(A.shape[0])
+    one = op.planes.factorise(A).apply(A)(v)
+    for threads in (2, 3):
+        pre = PlanePreconditioner(op.plane, 5, op.planes.line_ids, threads)
+        f = pre.factorise(A)
+        assert isinstance(f.plane_lu, GroupedLU) and len(f.plane_lu.index) == threads
+        np.testing.assert_allclose(f.apply(A)(v), one, rtol=0, atol=1e-10 * np.abs(one).max())
+    with pytest.raises(ValueError, match="threads"):
+        PlanePreconditioner(op.plane, 5, None, 0)
