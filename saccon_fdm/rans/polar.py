@@ -22,7 +22,11 @@ Warm start (``PolarSettings.warm_start``): each angle starts from the last conve
 this run (the padded primitive arrays of :meth:`cfd.solver.steady.SteadySolver.initialise`; the
 new solver's boundary conditions refill the ghosts).  A converged angle resumed from the CSV
 counts as well when its restart file is in the fields directory: a rerun of the unconverged
-angles then starts each from its converged neighbour.  The residual drop is then measured from
+angles then starts each from its converged neighbour.
+
+Checkpoints (``run_polar(checkpoint_every=25)``): the running angle's state is written every 25
+iterations next to the CSV, so an interrupted long angle (a medium-grid sample takes hours)
+continues from its last checkpoint on rerun instead of from the start.  The residual drop is then measured from
 the warm start's first residual, which is smaller than a free-stream start's, so the same
 ``residual_drop`` is a stricter criterion; use it with force convergence or a fixed
 iteration count.
@@ -365,6 +369,33 @@ def _set_max_iterations(solver, n):
         log.warning("max_iterations = %d not applied: the solver's controller is a %s", n, type(ctl).__name__)
 
 
+def _checkpointing(inner, every, path, settings, alpha_deg):
+    """The iteration callback: ``inner`` (may be None), after writing the solver's state to
+    ``path`` every ``every`` iterations (None when there is nothing to do)."""
+    if not every:
+        return inner
+
+    def callback(solver):
+        system = getattr(solver, "system", None) or getattr(solver, "sys", None)
+        hist = getattr(solver, "history", None)
+        n = len(hist.iteration) if hist is not None else 0
+        if system is not None and getattr(solver, "W", None) is not None and n and n % every == 0:
+            from cfd.io.restart import write_restart
+            path.parent.mkdir(parents=True, exist_ok=True)
+            write_restart(path, system, solver.W, restart_settings_toml(settings, alpha_deg), n - 1,
+                          getattr(solver, "cfl", 0.0), hist)
+        return inner(solver) if inner is not None else None
+    return callback
+
+
+def _restore_cfl(solver, path):
+    """The CFL number stored in a checkpoint, back into the solver (when it has one)."""
+    from cfd.io.restart import read_restart
+    cfl = read_restart(path)["cfl"]
+    if cfl > 0 and hasattr(solver, "cfl"):
+        solver.cfl = cfl
+
+
 def _warm_start(solver, state):
     """Initialise ``solver`` from a copy of ``state`` (padded arrays, or the Path of a restart
     file) when the shapes agree; True if done."""
@@ -416,7 +447,8 @@ def _row(settings: PolarSettings, alpha_deg, solver, result=None, error=None, wa
 
 
 def run_polar(settings: PolarSettings, alphas_deg, csv_path, solver_factory=None, fields: FieldsRequest | None = None,
-              plot: bool = True, retry_unconverged: bool = False, on_row=None, iteration_callback=None) -> PolarResult:
+              plot: bool = True, retry_unconverged: bool = False, on_row=None, iteration_callback=None,
+              checkpoint_every: int = 25) -> PolarResult:
     """Run (or resume) a polar and write its CSV, plot and flow-field pictures.
 
     Parameters
@@ -443,6 +475,12 @@ def run_polar(settings: PolarSettings, alphas_deg, csv_path, solver_factory=None
     iteration_callback : callable, optional
         Passed to ``solver.run(callback)``: ``callback(solver)`` after every iteration (a
         progress bar); returning True stops that angle.
+    checkpoint_every : int
+        Every that many iterations the running angle's state is written to
+        ``<csv stem>_checkpoints/<angle stem>.npz`` next to the CSV (a restart file with the
+        CFL number); a rerun after an interruption continues that angle from it (its
+        iteration count and residual drop then start again there), and the file is removed
+        once the angle's row is written.  0 turns it off.
 
     Returns
     -------
@@ -455,6 +493,8 @@ def run_polar(settings: PolarSettings, alphas_deg, csv_path, solver_factory=None
     alphas = [float(a) for a in alphas_deg]
     if not alphas:
         raise ValueError("alphas_deg: no angles given")
+    if isinstance(checkpoint_every, bool) or not isinstance(checkpoint_every, int) or checkpoint_every < 0:
+        raise ValueError(f"checkpoint_every = {checkpoint_every!r}: must be an integer >= 0 (0 = off)")
     factory = solver_factory or default_solver_factory
     path = Path(csv_path)
     if path.suffix.lower() != ".csv":
@@ -484,18 +524,24 @@ def run_polar(settings: PolarSettings, alphas_deg, csv_path, solver_factory=None
             continue
         solver = factory(**settings.solver_arguments(a))
         _set_max_iterations(solver, settings.max_iterations)
-        if settings.warm_start and _warm_start(solver, state):
+        ck = path.parent / f"{path.stem}_checkpoints" / f"{polar_stem(settings, a)}.npz"
+        if checkpoint_every and ck.exists() and _warm_start(solver, ck):
+            _restore_cfl(solver, ck)
+            log.info("alpha %g deg: continued from the checkpoint %s", a, ck)
+        elif settings.warm_start and _warm_start(solver, state):
             log.info("alpha %g deg: warm start from the previous converged state", a)
         log.info("alpha %g deg: running", a)
         t0 = time.perf_counter()
+        callback = _checkpointing(iteration_callback, checkpoint_every, ck, settings, a)
         try:
-            result = solver.run(iteration_callback) if iteration_callback is not None else solver.run()
+            result = solver.run(callback) if callback is not None else solver.run()
             row = _row(settings, a, solver, result)
         except DivergenceError as e:
             log.warning("alpha %g deg diverged: %s", a, e)
             result, row = None, _row(settings, a, solver, error=e, wall_time=time.perf_counter() - t0)
         _append_row(path, row, new)
         new = False
+        ck.unlink(missing_ok=True)
         row = {c: _format(row[c]) for c in COLUMNS}
         stored[key] = row
         out.rows.append(row)

@@ -276,6 +276,44 @@ def test_warm_start_from_the_restart_of_a_resumed_converged_angle(tmp_path):
     assert not np.array_equal(started[7.0][0], saved[0])
 
 
+def test_an_interrupted_angle_continues_from_its_checkpoint(tmp_path):
+    """run_polar writes the running angle's state every ``checkpoint_every`` iterations; after
+    an interruption (Ctrl-C in the third iteration) the rerun starts that angle from the last
+    checkpoint (state and CFL), and removes the checkpoint once the row is written."""
+    from cfd.io.restart import read_restart
+
+    csv = tmp_path / "c.csv"
+    settings = PolarSettings(max_iterations=6)
+
+    def interrupt(solver):
+        if len(solver.history.iteration) == 3:
+            raise KeyboardInterrupt
+    with pytest.raises(KeyboardInterrupt):
+        run_polar(settings, [4.0], csv, _naca_factory([]), plot=False, checkpoint_every=2, iteration_callback=interrupt)
+    ck = tmp_path / "c_checkpoints" / "sle_coarse_bsl_M0.17_a4.npz"
+    assert ck.exists() and read_polar(csv) == []
+    saved = read_restart(ck)
+    assert saved["iteration"] == 1 and saved["cfl"] > 0            # written after the second iteration
+    started = {}
+
+    def factory(alpha_deg, **kw):
+        sol = _naca_factory([])(alpha_deg, **kw)
+        run = sol.run
+
+        def recording_run(callback=None):
+            started["W"] = [sol.sys.interior(sol.W, b).copy() for b in range(len(sol.W))]
+            started["cfl"] = sol.cfl
+            return run(callback)
+        sol.run = recording_run
+        return sol
+    res = run_polar(settings, [4.0], csv, factory, plot=False, checkpoint_every=2)
+    assert res.ran == [4.0] and len(read_polar(csv)) == 1
+    assert all(np.array_equal(a, b) for a, b in zip(started["W"], saved["W"])) and started["cfl"] == saved["cfl"]
+    assert not ck.exists()
+    with pytest.raises(ValueError, match="checkpoint_every"):
+        run_polar(settings, [4.0], csv, factory, plot=False, checkpoint_every=-1)
+
+
 # ----------------------------------------------------------------------------- CLI
 def test_cli_bad_alpha_exits_2(tmp_path, capsys):
     from saccon_fdm.cli.main import main
