@@ -55,7 +55,7 @@ import scipy.sparse as sp
 import scipy.sparse.csgraph as csgraph
 import scipy.sparse.linalg as spla
 
-from .system import _sl
+from .system import _pool, _sl
 
 
 def _components(system, gpad, axes):
@@ -175,7 +175,6 @@ class GroupedLU:
     """
 
     def __init__(self, B, block_of, threads):
-        from cfd.solver.system import _pool
         nb = int(block_of.max()) + 1
         size = np.bincount(block_of, minlength=nb)
         group = np.zeros(nb, dtype=np.int64)

@@ -96,8 +96,7 @@ class Numerics:
     threads: int = field(default=1, kw_only=True)
     """Worker threads for the residual's face chunks; 0 = one per available core
     (:func:`default_threads`).  The residual does not depend on it (bit for bit); the plane
-    preconditioners (:class:`cfd.solver.planes.GroupedLU`) factorise groups of planes in
-    these threads too, which changes the linear solves to round-off only.  The default
+    LUs (:class:`cfd.solver.planes.GroupedLU`) use them too, to round-off only.  The default
     is 1 because on the 2-vCPU development machine a second thread gives no gain (two
     independent processes there each run at half speed: the vCPUs do not add throughput
     for this memory-bound work); set 0 or N on a machine with real cores."""

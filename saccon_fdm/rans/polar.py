@@ -22,14 +22,14 @@ Warm start (``PolarSettings.warm_start``): each angle starts from the last conve
 this run (the padded primitive arrays of :meth:`cfd.solver.steady.SteadySolver.initialise`; the
 new solver's boundary conditions refill the ghosts).  A converged angle resumed from the CSV
 counts as well when its restart file is in the fields directory: a rerun of the unconverged
-angles then starts each from its converged neighbour.
-
-Checkpoints (``run_polar(checkpoint_every=25)``): the running angle's state is written every 25
-iterations next to the CSV, so an interrupted long angle (a medium-grid sample takes hours)
-continues from its last checkpoint on rerun instead of from the start.  The residual drop is then measured from
+angles then starts each from its converged neighbour.  The residual drop is then measured from
 the warm start's first residual, which is smaller than a free-stream start's, so the same
 ``residual_drop`` is a stricter criterion; use it with force convergence or a fixed
 iteration count.
+
+Checkpoints (``run_polar(checkpoint_every=25)``): the running angle's state is written every 25
+iterations next to the CSV, so an interrupted long angle (a medium-grid sample takes hours)
+continues from its last checkpoint on rerun instead of from the start.
 
 The CSV starts with a ``#`` provenance line (code version, creation time); read it with
 :func:`read_polar` or ``pandas.read_csv(path, comment="#")``.
@@ -388,17 +388,10 @@ def _checkpointing(inner, every, path, settings, alpha_deg):
     return callback
 
 
-def _restore_cfl(solver, path):
-    """The CFL number stored in a checkpoint, back into the solver (when it has one)."""
-    from cfd.io.restart import read_restart
-    cfl = read_restart(path)["cfl"]
-    if cfl > 0 and hasattr(solver, "cfl"):
-        solver.cfl = cfl
-
-
-def _warm_start(solver, state):
+def _warm_start(solver, state, restore_cfl=False):
     """Initialise ``solver`` from a copy of ``state`` (padded arrays, or the Path of a restart
-    file) when the shapes agree; True if done."""
+    file) when the shapes agree; True if done.  ``restore_cfl``: also the restart file's CFL
+    number (a checkpoint of the same angle)."""
     init = getattr(solver, "initialise", None)
     system = getattr(solver, "system", None) or getattr(solver, "sys", None)
     if state is None or init is None or system is None:
@@ -407,11 +400,14 @@ def _warm_start(solver, state):
         from cfd.io.restart import load_into, read_restart
         init()
         try:
-            load_into(system, solver.W, read_restart(state))
+            rst = read_restart(state)
+            load_into(system, solver.W, rst)
         except (ValueError, KeyError, OSError) as e:
             log.warning("warm start from %s skipped: %s", state, e)
             init()
             return False
+        if restore_cfl and rst["cfl"] > 0 and hasattr(solver, "cfl"):
+            solver.cfl = rst["cfl"]
         return True
     shapes = [(system.nvar,) + tuple(s) for s in system.pad_shapes]
     if [w.shape for w in state] != shapes:
@@ -525,8 +521,7 @@ def run_polar(settings: PolarSettings, alphas_deg, csv_path, solver_factory=None
         solver = factory(**settings.solver_arguments(a))
         _set_max_iterations(solver, settings.max_iterations)
         ck = path.parent / f"{path.stem}_checkpoints" / f"{polar_stem(settings, a)}.npz"
-        if checkpoint_every and ck.exists() and _warm_start(solver, ck):
-            _restore_cfl(solver, ck)
+        if checkpoint_every and ck.exists() and _warm_start(solver, ck, restore_cfl=True):
             log.info("alpha %g deg: continued from the checkpoint %s", a, ck)
         elif settings.warm_start and _warm_start(solver, state):
             log.info("alpha %g deg: warm start from the previous converged state", a)
