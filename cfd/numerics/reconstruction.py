@@ -12,6 +12,9 @@ B. van Leer, Towards the ultimate conservative difference scheme V, J. Comput.
 Phys. 32 (1979) 101-136.
 G. D. van Albada, B. van Leer, W. W. Roberts, A comparative study of
 computational methods in cosmic gas dynamics, Astron. Astrophys. 108 (1982) 76-84.
+V. Venkatakrishnan, Convergence to steady state solutions of the Euler equations on
+unstructured grids with limiters, J. Comput. Phys. 118 (1995) 120-130 (limiter freezing,
+:class:`FrozenLimiter`).
 """
 from __future__ import annotations
 
@@ -56,7 +59,73 @@ LIMITERS = {"van_albada": van_albada, "minmod": minmod, "none": unlimited, "firs
             "none_kappa3": unlimited_kappa3}
 
 
-def muscl_faces(q, axis, limiter, xp=np, out=None, work=None):
+def limiter_factor(limiter, a, b, xp=np):
+    """The factor ``phi`` with ``limiter(a, b) = phi (a + b) / 2``: the limited slope as a
+    fraction of the central one, for the nonlinear limiters (van Albada: ``2 (a b + e) /
+    (a^2 + b^2 + 2 e)``, exact; minmod: ``2 min(|a|, |b|) / |a + b|`` where ``a b > 0``, else
+    0).
+
+    Parameters
+    ----------
+    limiter : callable
+        :func:`van_albada` or :func:`minmod`.
+    a, b : ndarray
+        Backward and forward differences (same shape).
+    """
+    if limiter is van_albada:
+        return 2.0 * (a * b + EPS2) / (a * a + b * b + 2.0 * EPS2)
+    if limiter is minmod:
+        s = a + b
+        same = a * b > 0
+        return xp.where(same, 2.0 * xp.minimum(xp.abs(a), xp.abs(b)) / xp.where(same, xp.abs(s), 1.0), 0.0)
+    raise ValueError(f"limiter {getattr(limiter, '__name__', limiter)!r}: no factor (a linear scheme "
+                     f"has nothing to freeze); allowed: van_albada, minmod")
+
+
+class FrozenLimiter:
+    """Limiter factors frozen at one state, for the steady solver's late iterations.
+
+    A limited second-order residual is not differentiable where the limiter switches, and
+    an implicit iteration can lock into a limit cycle there instead of converging (on the
+    SACCON's sharp leading edge: the lift alternated by 1.6e-4 between iterations at CFL
+    1000).  Venkatakrishnan (1995) freezes the limiter once the flow has settled: the
+    residual is then a smooth function of the state and the iteration converges, to the
+    solution of the scheme with the limiter values of the freezing state.
+
+    The first residual evaluated after construction records, per face chunk, the factors
+    ``phi`` of :func:`limiter_factor` from its own state (so that residual is the limited
+    one); later evaluations use ``phi (a + b) / 2`` as the slope.  Memory: one float per
+    cell, variable and direction.
+
+    Parameters
+    ----------
+    limiter : callable
+        The scheme's limiter (:func:`van_albada` or :func:`minmod`).
+    """
+
+    def __init__(self, limiter):
+        limiter_factor(limiter, np.ones(1), np.ones(1))         # refuses a linear scheme
+        self.limiter = limiter
+        self._store = {}
+
+    def __len__(self):
+        return len(self._store)
+
+    def factors(self, key, q, axis, xp=np):
+        """``phi`` over padded cells ``1 .. m-2`` along ``axis`` of ``q`` (the chunk's
+        cell slab with 2 ghost layers), recorded on the first call for ``key`` (the
+        chunk object, kept alive with its factors)."""
+        e = self._store.get(id(key))
+        if e is None or e[0] is not key:
+            d = xp.diff(q, axis=axis)
+            m = d.shape[axis]
+            a = d[(slice(None),) * axis + (slice(0, m - 1),)]
+            b = d[(slice(None),) * axis + (slice(1, m),)]
+            e = self._store[id(key)] = (key, limiter_factor(self.limiter, a, b, xp))
+        return e[1]
+
+
+def muscl_faces(q, axis, limiter, xp=np, out=None, work=None, phi=None):
     """Left and right face states along ``axis`` from cell values with 2 ghost layers.
 
     All variables are reconstructed at once on the (nvar, ...) array.
@@ -72,6 +141,9 @@ def muscl_faces(q, axis, limiter, xp=np, out=None, work=None):
         Buffers for ``qL, qR`` (shape as returned).
     work : cfd.numerics.workspace.Workspace, optional
         Work buffers (``muscl_*``); temporaries are allocated without one.
+    phi : ndarray, optional
+        Frozen limiter factors (:meth:`FrozenLimiter.factors`, shape of ``q`` with ``m - 2``
+        along ``axis``): the half slope is ``phi (a + b) / 4`` instead of the limiter's.
 
     Returns
     -------
@@ -101,7 +173,11 @@ def muscl_faces(q, axis, limiter, xp=np, out=None, work=None):
     xp.subtract(q[s(1, m)], q[s(0, m - 1)], out=d)     # d_p = q_{p+1} - q_p, m-1 values
     a, b = d[s(0, m - 2)], d[s(1, m - 1)]
     hs = buf("muscl_hs", m - 2)                        # half slope dq / 2 of padded cells 1..m-2
-    if limiter is van_albada:
+    if phi is not None and limiter is not first_order and limiter is not unlimited_kappa3:
+        xp.add(a, b, out=hs)                           # frozen: dq/2 = phi (a + b) / 4
+        hs *= phi
+        hs *= 0.25
+    elif limiter is van_albada:
         # dq/2 = (A + B)(A B + e/4) / (A^2 + B^2 + e/2) with the half differences A = a/2, B = b/2
         d *= 0.5
         sq = buf("muscl_sq", m - 1)

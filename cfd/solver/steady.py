@@ -35,6 +35,8 @@ from .implicit import ImplicitOperator
 
 log = logging.getLogger(__name__)
 
+FREEZE_WINDOW = 10   # iterations over which the forces must have settled before the limiter is frozen
+
 
 class DivergenceError(RuntimeError):
     """The solution diverged: ``block``, ``cell`` (i, j, k), ``iteration``, ``reason``."""
@@ -68,6 +70,14 @@ class SteadyControl:
     run (:meth:`cfd.solver.system.FlowSystem.set_first_order`), with its neighbours to
     ``local_first_order_layers`` cells; the switched cells are kept in
     ``SteadySolver.first_order_cells``.
+    ``freeze_limiter_after`` > 0 (Python API): from that iteration on (the earliest), the
+    MUSCL limiter factors are frozen at their values in the state of the freezing iteration
+    (:class:`cfd.numerics.reconstruction.FrozenLimiter`, Venkatakrishnan 1995), so that a
+    limit cycle of the limiter cannot stall the convergence; 0 = never.  With
+    ``freeze_limiter_tolerance`` > 0 the freezing waits, from that iteration on, until the
+    ranges of CL, CD and Cm over the last ``FREEZE_WINDOW`` iterations are all below it: the
+    converged answer is that of the limiter of the freezing state, so the flow should have
+    settled first.
     """
 
     cfl_start: float = 10.0
@@ -92,8 +102,16 @@ class SteadyControl:
     local_cfl_floor: float = 1e-2
     local_first_order: float = 0.0
     local_first_order_layers: int = 1
+    freeze_limiter_after: int = 0
+    freeze_limiter_tolerance: float = 0.0
 
     def __post_init__(self):
+        if not self.freeze_limiter_tolerance >= 0.0:
+            raise ValueError(f"freeze_limiter_tolerance = {self.freeze_limiter_tolerance!r}: must be >= 0 "
+                             f"(0 = freeze at freeze_limiter_after)")
+        if not (isinstance(self.freeze_limiter_after, int) and self.freeze_limiter_after >= 0):
+            raise ValueError(f"freeze_limiter_after = {self.freeze_limiter_after!r}: must be an integer >= 0 "
+                             f"(0 = never)")
         if not 0.0 < self.local_cfl_floor <= 1.0:
             raise ValueError(f"local_cfl_floor = {self.local_cfl_floor!r}: must lie in (0, 1]")
         if not 0.0 <= self.local_first_order < 1.0:
@@ -341,6 +359,9 @@ class SteadySolver:
         reason, converged = "max_iterations", False
         forces = {}
         for it in range(c.max_iterations + 1):
+            if c.freeze_limiter_after and it >= c.freeze_limiter_after and self.sys.frozen_limiter is None \
+                    and self._forces_settled(c.freeze_limiter_tolerance, FREEZE_WINDOW):
+                self.freeze_limiter()
             Rv, forces = self._evaluate()
             norms = np.sqrt(np.mean((Rv / self.volume[:, None]) ** 2, axis=0))
             if not np.all(np.isfinite(norms)):
@@ -370,11 +391,7 @@ class SteadySolver:
             act = self._active()
             drop = float(np.max(norms[act] / self.norm0[act]))
             res_ok = drop <= c.residual_drop
-            frc_ok = False
-            if c.force_tolerance > 0 and len(h.forces) >= c.force_window:
-                win = h.forces[-c.force_window:]
-                frc_ok = all(max(f[k] for f in win) - min(f[k] for f in win) <= c.force_tolerance
-                             for k in ("CL", "CD", "Cm"))
+            frc_ok = c.force_tolerance > 0 and self._forces_settled(c.force_tolerance, c.force_window)
             if (c.stop_on == "residual" and res_ok) or (c.stop_on == "forces" and frc_ok) or \
                     (c.stop_on == "either" and (res_ok or frc_ok)):
                 converged, reason = True, "residual drop" if res_ok else "forces converged"
@@ -392,6 +409,27 @@ class SteadySolver:
         log.info("steady: %s after %d iterations, %.1f s, CL %.6f CD %.6f", reason, h.iteration[-1], wall,
                  forces.get("CL", np.nan), forces.get("CD", np.nan))
         return SteadyResult(converged, reason, h.iteration[-1], wall, forces, h)
+
+    def _forces_settled(self, tolerance, window):
+        """True when the ranges of CL, CD and Cm over the last ``window`` iterations of the
+        history are all at most ``tolerance`` (tolerance 0: True at once)."""
+        if tolerance <= 0:
+            return True
+        h = self.history.forces
+        if len(h) < window:
+            return False
+        win = h[-window:]
+        return all(max(f[k] for f in win) - min(f[k] for f in win) <= tolerance for k in ("CL", "CD", "Cm"))
+
+    def freeze_limiter(self, on=True):
+        """Freeze the limiter at the current state (the next residual records its factors),
+        or unfreeze it (``on=False``).  No-op for a linear scheme (first order, unlimited)."""
+        from ..numerics.reconstruction import minmod, van_albada, FrozenLimiter
+
+        nonlinear = self.sys.limiter is van_albada or self.sys.limiter is minmod
+        self.sys.frozen_limiter = FrozenLimiter(self.sys.limiter) if on and nonlinear else None
+        if on and nonlinear:
+            log.info("limiter frozen at iteration %d", len(self.history.iteration))
 
     def _locate_nonfinite(self, Rv):
         bad = np.flatnonzero(~np.isfinite(Rv).all(axis=1))

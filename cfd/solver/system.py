@@ -13,11 +13,9 @@ of one direction write disjoint cells and may run on a thread pool
 (``Numerics.threads``; the result is the same bit for bit with any count).
 
 State layout: a list (one per block) of padded primitive arrays W of shape
-(nvar, nI+4, nJ+4, nK+4) with ``nvar = 5 + n_extra``.  Turbulence models (next
-issue) append their transported variables after the five mean-flow ones: the
-convective flux carries them on the mass flux (:func:`cfd.numerics.roe.roe_flux`),
-their diffusion and sources are added to R by the model object, and the eddy
-viscosity enters :func:`cfd.numerics.viscous.viscous_flux` through ``mu_t``.
+(nvar, nI+4, nJ+4, nK+4) with ``nvar = 5 + n_extra``: turbulence variables follow the
+mean-flow ones, carried on the mass flux (:func:`cfd.numerics.roe.roe_flux`); the model
+adds their diffusion and sources to R, and ``mu_t`` enters the viscous flux.
 
 Moving grids: ``BlockMetrics.vg`` (grid flux per face) is passed to the flux,
 and the metrics (and the per-chunk cache, :meth:`FlowSystem._build_face_cache`)
@@ -180,6 +178,7 @@ class FlowSystem:
         self.gas = gas
         self.numerics = numerics
         self.limiter = LIMITERS[numerics.limiter]
+        self.frozen_limiter = None      # a FrozenLimiter (cfd.numerics.reconstruction) while frozen
         self.freestream = np.asarray(freestream, dtype=float)[:5]
         self.turb = turbulence
         if turbulence is not None and not numerics.viscous:
@@ -518,8 +517,9 @@ class FlowSystem:
                 def chunk(ch, ws, Wb=Wb, m=m, nv=nv, R=R, d=d, lo=lo, hi=hi, b=b, wall=wall):
                     Wd = Wb[ch.w]
                     fs = ch.ha.shape
-                    qL, qR = muscl_faces(Wd, 1 + d, self.limiter, xp,
-                                         out=(ws.get("qL", (nv,) + fs), ws.get("qR", (nv,) + fs)), work=ws)
+                    fr = self.frozen_limiter
+                    qL, qR = muscl_faces(Wd, 1 + d, self.limiter, xp, out=(ws.get("qL", (nv,) + fs), ws.get(
+                        "qR", (nv,) + fs)), work=ws, phi=None if fr is None else fr.factors(ch, Wd, 1 + d, xp))
                     if self.order is not None:   # local first order: q = q_cell + theta (q - q_cell)
                         th = self.order[b][(slice(None),) + ch.w[1:]]
                         for q, side in ((qL, lo), (qR, hi)):

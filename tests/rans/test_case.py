@@ -96,16 +96,17 @@ def test_first_implicit_iterations_on_small_grid():
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="issue 5: on the coarse SACCON grid the forces converge (291 iterations, "
-                                       "session 5) but the residual stalls near 8e-3, concentrated on the sharp "
-                                       "leading-edge wall cells (README, docs/cfd.md)")
 def test_coarse_grid_bsl_alpha10_lift():
-    """The case of the benchmark (about 13 minutes): converged (the stop rule of saccon_control and
-    a mean-flow residual 3 orders down), CL near the thesis' linear range (the thesis's
-    CL(12.5 deg) = 0.541 with CL linear to 13 deg gives about 0.43 at 10 deg)."""
+    """The case of the benchmark (about 5 minutes): converged (the stop rule of saccon_control and
+    a residual 3 orders down), CL near the thesis' linear range (the thesis's CL(12.5 deg) =
+    0.541 with CL linear to 13 deg gives about 0.43 at 10 deg), and the frozen limiter does not
+    move the answer: CL, CD, Cm within 1e-4 of the limited solution converged at CFL 100
+    without freezing (session 5, README: 0.39545, 0.05842, 0.03541)."""
     sol = saccon_solver(alpha_deg=10.0)
     res = sol.run()
     assert res.converged and sol.residual_drop < 1e-3 and 0.35 < res.forces["CL"] < 0.5
+    for k, ref in (("CL", 0.39545), ("CD", 0.05842), ("Cm", 0.03541)):
+        assert abs(res.forces[k] - ref) < 1e-4, (k, res.forces[k])
 
 
 def test_corner_radius_is_validated():
