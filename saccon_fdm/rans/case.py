@@ -184,9 +184,11 @@ def saccon_control(max_iterations: int = 400, residual_drop: float = 1e-5, force
     Session 6: the residual then stalled at 8e-3 in a limit cycle of the limiter at the
     sharp leading edge (CL alternating by 1.6e-4 between iterations at CFL 1000), and with
     CFL 100 the forces took 291 iterations to settle.  With CFL 1000 and the limiter frozen
-    at iteration 60 the coarse 10 deg case converged on the forces after 95 iterations,
-    residual drop 3.6e-5; CL, CD and Cm differ from the CFL-100 limited solution by 4e-6,
-    2.6e-5 and 3.0e-5.  Keywords override any :class:`SteadyControl` field."""
+    once the forces had settled to 1e-3 over 10 iterations (at iteration 63) the coarse 10 deg
+    case converged on the forces after 94 iterations, residual drop 3.9e-5; CL, CD and Cm
+    differ from the CFL-100 limited solution by 6e-6, 2.2e-5 and 1.1e-5.  Frozen at a fixed
+    iteration 40 instead, CL was 9e-4 off (docs/cfd.md).  Keywords override any
+    :class:`SteadyControl` field."""
     base = dict(cfl_start=1.0, cfl_growth=1.2, cfl_max=1000.0, max_iterations=max_iterations,
                 residual_drop=residual_drop, force_tolerance=force_tolerance, force_window=30,
                 stop_on="either" if force_tolerance > 0 else "residual", linear_solver="gmres",
