@@ -59,6 +59,17 @@ LIMITERS = {"van_albada": van_albada, "minmod": minmod, "none": unlimited, "firs
             "none_kappa3": unlimited_kappa3}
 
 
+def freezable(limiter):
+    """True for the nonlinear limiters whose factors :class:`FrozenLimiter` can freeze."""
+    return limiter is van_albada or limiter is minmod
+
+
+def _check_freezable(limiter):
+    if not freezable(limiter):
+        raise ValueError(f"limiter {getattr(limiter, '__name__', limiter)!r}: no factor (a linear scheme "
+                         f"has nothing to freeze); allowed: van_albada, minmod")
+
+
 def limiter_factor(limiter, a, b, xp=np):
     """The factor ``phi`` with ``limiter(a, b) = phi (a + b) / 2``: the limited slope as a
     fraction of the central one, for the nonlinear limiters (van Albada: ``2 (a b + e) /
@@ -78,8 +89,7 @@ def limiter_factor(limiter, a, b, xp=np):
         s = a + b
         same = a * b > 0
         return xp.where(same, 2.0 * xp.minimum(xp.abs(a), xp.abs(b)) / xp.where(same, xp.abs(s), 1.0), 0.0)
-    raise ValueError(f"limiter {getattr(limiter, '__name__', limiter)!r}: no factor (a linear scheme "
-                     f"has nothing to freeze); allowed: van_albada, minmod")
+    _check_freezable(limiter)
 
 
 class FrozenLimiter:
@@ -104,7 +114,7 @@ class FrozenLimiter:
     """
 
     def __init__(self, limiter):
-        limiter_factor(limiter, np.ones(1), np.ones(1))         # refuses a linear scheme
+        _check_freezable(limiter)
         self.limiter = limiter
         self._store = {}
 
@@ -143,7 +153,8 @@ def muscl_faces(q, axis, limiter, xp=np, out=None, work=None, phi=None):
         Work buffers (``muscl_*``); temporaries are allocated without one.
     phi : ndarray, optional
         Frozen limiter factors (:meth:`FrozenLimiter.factors`, shape of ``q`` with ``m - 2``
-        along ``axis``): the half slope is ``phi (a + b) / 4`` instead of the limiter's.
+        along ``axis``; nonlinear limiters only): the half slope is ``phi (a + b) / 4`` instead
+        of the limiter's.
 
     Returns
     -------
@@ -173,8 +184,8 @@ def muscl_faces(q, axis, limiter, xp=np, out=None, work=None, phi=None):
     xp.subtract(q[s(1, m)], q[s(0, m - 1)], out=d)     # d_p = q_{p+1} - q_p, m-1 values
     a, b = d[s(0, m - 2)], d[s(1, m - 1)]
     hs = buf("muscl_hs", m - 2)                        # half slope dq / 2 of padded cells 1..m-2
-    if phi is not None and limiter is not first_order and limiter is not unlimited_kappa3:
-        xp.add(a, b, out=hs)                           # frozen: dq/2 = phi (a + b) / 4
+    if phi is not None:                                # frozen (a nonlinear limiter): dq/2 = phi (a + b) / 4
+        xp.add(a, b, out=hs)
         hs *= phi
         hs *= 0.25
     elif limiter is van_albada:

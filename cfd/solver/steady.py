@@ -424,11 +424,11 @@ class SteadySolver:
     def freeze_limiter(self, on=True):
         """Freeze the limiter at the current state (the next residual records its factors),
         or unfreeze it (``on=False``).  No-op for a linear scheme (first order, unlimited)."""
-        from ..numerics.reconstruction import minmod, van_albada, FrozenLimiter
+        from ..numerics.reconstruction import FrozenLimiter, freezable
 
-        nonlinear = self.sys.limiter is van_albada or self.sys.limiter is minmod
-        self.sys.frozen_limiter = FrozenLimiter(self.sys.limiter) if on and nonlinear else None
-        if on and nonlinear:
+        on = on and freezable(self.sys.limiter)
+        self.sys.frozen_limiter = FrozenLimiter(self.sys.limiter) if on else None
+        if on:
             log.info("limiter frozen at iteration %d", len(self.history.iteration))
 
     def _locate_nonfinite(self, Rv):

@@ -167,7 +167,8 @@ def saccon_control(max_iterations: int = 400, residual_drop: float = 1e-5, force
     second iteration (and at once when GMRES misses its tolerance with older ones), CFL 1
     growing by 1.2 per iteration to 1000, with the per-cell CFL reduction where an update is
     clipped (``local_cfl``, see :class:`cfd.solver.steady.SteadyControl`); the limiter
-    frozen from iteration 60 (``freeze_limiter_after``,
+    frozen, from iteration 40, once CL, CD and Cm have settled to 1e-3 over 10 iterations
+    (``freeze_limiter_after``, ``freeze_limiter_tolerance``,
     :class:`cfd.numerics.reconstruction.FrozenLimiter`); stop on a residual drop of
     ``residual_drop`` or CL, CD, Cm steady to ``force_tolerance`` over 30 iterations.
 
