@@ -5,7 +5,9 @@ run killed while writing leaves the previous checkpoint intact) with, per block,
 interior primitive states ``Wn_b{k}`` = W^n and ``Wo_b{k}`` = W^{n-1} (absent before the
 first step), ``time``, ``step``, ``dt``, ``order``, the motion's parameters
 ``motion_json`` (its ``state()``), the per-step records ``records_json`` (the force
-history so far) and ``provenance`` (free text: settings, code version).
+history so far), ``provenance`` (free text: settings, code version) and, with the per-cell
+CFL reduction of the inner iteration, its factors ``cfl_factor`` (they carry over from step
+to step, so a resumed run needs them to repeat the uninterrupted one).
 
 :func:`resume` refuses a checkpoint whose time step, BDF order or motion differ from the
 solver's, naming the field.
@@ -35,6 +37,9 @@ def write_checkpoint(path, solver, provenance=""):
                 order=np.int64(solver.ctl.order), nblocks=np.int64(len(solver.W)),
                 format_version=np.int64(FORMAT_VERSION), motion_json=np.str_(json.dumps(_motion_state(solver))),
                 records_json=np.str_(json.dumps(solver.records)), provenance=np.str_(provenance))
+    cf = solver.inner.cfl_factor
+    if cf is not None:
+        data["cfl_factor"] = np.asarray(cf)
     path = Path(path)
     tmp = path.with_name(path.name + ".tmp.npz")
     np.savez(tmp, **data)
@@ -44,7 +49,7 @@ def write_checkpoint(path, solver, provenance=""):
 
 def read_checkpoint(path):
     """The checkpoint as a dict (``Wn``, ``Wo`` lists or None, ``time``, ``step``, ``dt``,
-    ``order``, ``motion``, ``records``, ``provenance``).
+    ``order``, ``motion``, ``records``, ``provenance``, ``cfl_factor`` or None).
     """
     with np.load(path, allow_pickle=False) as f:
         nb = int(f["nblocks"])
@@ -52,7 +57,8 @@ def read_checkpoint(path):
         return {"Wn": [f[f"Wn_b{b}"] for b in range(nb)], "Wo": wo, "time": float(f["time"]),
                 "step": int(f["step"]), "dt": float(f["dt"]), "order": int(f["order"]),
                 "motion": json.loads(str(f["motion_json"])), "records": json.loads(str(f["records_json"])),
-                "provenance": str(f["provenance"])}
+                "provenance": str(f["provenance"]),
+                "cfl_factor": np.array(f["cfl_factor"]) if "cfl_factor" in f.files else None}
 
 
 def resume(solver, path):
@@ -79,4 +85,10 @@ def resume(solver, path):
         return W
     solver.initialise(pad(c["Wn"]), c["time"], c["step"], None if c["Wo"] is None else pad(c["Wo"]))
     solver.records = list(c["records"])
+    cf = solver.inner.cfl_factor
+    if cf is not None and c["cfl_factor"] is not None:
+        if c["cfl_factor"].shape != cf.shape:
+            raise ValueError(f"checkpoint {path}: cfl_factor of {c['cfl_factor'].shape[0]} cells, the case has "
+                             f"{cf.shape[0]}")
+        cf[:] = c["cfl_factor"]
     return c

@@ -7,7 +7,7 @@ wall faces in the CFD frame, x aft, y starboard, z up) and the body's pose
 - wind axes of the free stream (angles alpha, beta of the undisturbed flow relative to
   the CFD frame, :func:`cfd.forces.wind_axes`): ``CL``, ``CD``, ``CY``;
 - body axes of the moving body (flight convention, x forward, y starboard, z down):
-  forces ``CX``, ``CY_b``, ``CZ``; moments about the moving reference point
+  forces ``CX``, ``CY_body``, ``CZ``; moments about the moving reference point
   (``R (point - pivot) + pivot + d``) ``Cl``, ``Cm``, ``Cn``, with the sign conventions of
   :mod:`cfd.forces` applied to the body-frame moment ``R^T M``;
 - the same moments in the fixed CFD axes ``Cl_i``, ``Cm_i``, ``Cn_i``.
@@ -59,7 +59,7 @@ def moving_coefficients(system, walls, ref, alpha, beta, pose=None):
     Mb = R.T @ M                            # body frame, CFD-style axes
     return {"CL": float(F @ eL / qS), "CD": float(F @ eD / qS), "CY": float(F @ eY / qS),
             "CL_p": float(Fp @ eL / qS), "CD_p": float(Fp @ eD / qS),
-            "CX": float(Fb[0] / qS), "CY_b": float(Fb[1] / qS), "CZ": float(Fb[2] / qS),
+            "CX": float(Fb[0] / qS), "CY_body": float(Fb[1] / qS), "CZ": float(Fb[2] / qS),
             "Cl": float(-Mb[0] / (qS * ref.span)), "Cm": float(Mb[1] / (qS * ref.length)),
             "Cn": float(-Mb[2] / (qS * ref.span)),
             "Cl_i": float(-M[0] / (qS * ref.span)), "Cm_i": float(M[1] / (qS * ref.length)),

@@ -24,27 +24,62 @@ Example::
 """
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
+from ..fields import check_fields
 from ..fields import setting as _f
 from .rigid import MOTIONS
 
 
 @dataclass(frozen=True)
-class UnsteadySettings:
+class InnerIterationSettings:
+    """The pseudo-time (inner) iteration of every physical step of dual time stepping.
+
+    The one declaration of these fields: :class:`cfd.solver.dual_time.UnsteadyControl`, the
+    ``[unsteady]`` section (:class:`UnsteadySettings`) and the SACCON forced oscillations
+    (:class:`saccon_fdm.oscillation.run.OscillationSettings`) inherit them, defaults included.
+    """
+
+    inner_iterations: int = _f(20, lo=1, integer=True, doc="cap of pseudo-time iterations per step")
+    inner_residual_drop: float = _f(1e-3, lo=0.0, lo_open=True, hi=1.0,
+                                    doc="residual drop of a converged step (from its first inner iteration)")
+    inner_force_tolerance: float = _f(1e-5, lo=0.0, doc="change of CL, CD, Cm between inner iterations; 0 = off")
+    inner_cfl: float = _f(1e3, lo=0.0, lo_open=True, doc="pseudo-time CFL number (the largest, with a ramp)")
+    inner_cfl_start: float = _f(0.0, lo=0.0, doc="pseudo CFL of each step's first inner iteration; 0 = inner_cfl")
+    inner_cfl_growth: float = _f(1.0, lo=1.0, doc="growth of the pseudo CFL per inner iteration")
+    inner_local_cfl: bool = _f(True, choices=(True, False),
+                               doc="per-cell CFL reduction where an update is clipped, kept from step to step")
+    inner_freeze_limiter: int = _f(0, lo=-1, integer=True,
+                                   doc="freeze the limiter after this many inner iterations of each step "
+                                       "(0 = at its first one); -1 = never")
+    order: int = _f(2, choices=(1, 2), doc="BDF order (the first step is BDF1)")
+    divergence_growth: float = _f(1e4, lo=1.0, lo_open=True,
+                                  doc="inner residual growth over a step's first inner iteration that stops the run")
+
+
+INNER_FIELDS = tuple(f.name for f in dataclasses.fields(InnerIterationSettings))
+"""Names of the inner-iteration fields (copied between the settings classes by :func:`inner_settings`)."""
+
+
+def inner_settings(obj) -> dict:
+    """The inner-iteration fields of any settings object that has them, as keywords."""
+    return {name: getattr(obj, name) for name in INNER_FIELDS}
+
+
+@dataclass(frozen=True)
+class UnsteadySettings(InnerIterationSettings):
     """Dual time stepping: physical time step, number of steps and the inner iterations (``[unsteady]``)."""
 
     dt: float = _f(0.0, lo=0.0, doc="physical time step [L/V_inf]; 0 = the motion's period / steps_per_period")
-    steps: int = _f(0, lo=0, doc="physical steps; 0 = periods * steps_per_period")
-    steps_per_period: int = _f(64, lo=4)
+    steps: int = _f(0, lo=0, integer=True, doc="physical steps; 0 = periods * steps_per_period")
+    steps_per_period: int = _f(64, lo=4, integer=True)
     periods: float = _f(3.0, lo=0.0, lo_open=True)
-    inner_iterations: int = _f(20, lo=1, doc="cap of pseudo-time iterations per step")
-    inner_residual_drop: float = _f(1e-3, lo=0.0, lo_open=True, hi=1.0)
-    inner_force_tolerance: float = _f(1e-5, lo=0.0, doc="change of CL, CD, Cm between inner iterations; 0 = off")
-    inner_cfl: float = _f(1e4, lo=0.0, lo_open=True, doc="pseudo-time CFL number")
-    order: int = _f(2, choices=(1, 2), doc="BDF order (the first step is BDF1)")
-    checkpoint_every: int = _f(10, lo=1, doc="steps between checkpoints")
+    checkpoint_every: int = _f(10, lo=1, integer=True, doc="steps between checkpoints")
     steady_restart: str = _f("", doc="steady restart file to start from ('' = compute the steady start first)")
+
+    def __post_init__(self):
+        check_fields(self, "unsteady")
 
 
 @dataclass(frozen=True)

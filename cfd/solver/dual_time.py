@@ -43,9 +43,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..fields import check_fields
+from ..fields import setting as _f
 from ..forces import Reference
 from ..motion.grid import BDF, volumes
 from ..motion.loads import moving_coefficients
+from ..motion.settings import InnerIterationSettings, inner_settings
 from .steady import DivergenceError, History, SteadyControl, SteadySolver
 
 log = logging.getLogger(__name__)
@@ -65,8 +68,11 @@ class UnsteadyDivergenceError(DivergenceError):
 
 
 @dataclass(frozen=True)
-class UnsteadyControl:
-    """Dual-time settings (non-dimensional time: L / V_inf).
+class UnsteadyControl(InnerIterationSettings):
+    """Dual-time settings (non-dimensional time: L / V_inf): the physical time step and the
+    number of steps, with the inner-iteration fields of
+    :class:`cfd.motion.settings.InnerIterationSettings` (declared there once, defaults and
+    ranges included), validated on construction.
 
     Parameters
     ----------
@@ -74,51 +80,26 @@ class UnsteadyControl:
         Physical time step (> 0).
     steps : int
         Physical steps of a run (>= 1).
-    inner_iterations : int
-        Largest number of pseudo-time iterations per step.
-    inner_residual_drop : float
-        Residual drop of a converged step.
-    inner_force_tolerance : float
-        Largest change of CL, CD and Cm between two inner iterations of a converged
-        step (0 = residual only).
-    inner_cfl : float
-        Pseudo-time CFL number (constant).
-    order : {1, 2}
-        BDF order after the first step.
-    divergence_growth : float
-        Inner residual growth (over the first inner iteration of a step) that stops the run.
     """
 
-    dt: float = 0.05
-    steps: int = 100
-    inner_iterations: int = 20
-    inner_residual_drop: float = 1e-3
-    inner_force_tolerance: float = 1e-5
-    inner_cfl: float = 1e3
-    order: int = 2
-    divergence_growth: float = 1e4
+    dt: float = _f(0.05, lo=0.0, lo_open=True, doc="physical time step [L/V_inf]")
+    steps: int = _f(100, lo=1, integer=True, doc="physical steps of a run")
 
     def __post_init__(self):
-        def num(name, lo, open_=True):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v) or v < lo or \
-                    (open_ and v == lo):
-                raise ValueError(f"unsteady.{name} = {v!r}: must be a number {'>' if open_ else '>='} {lo}")
-        for name in ("dt", "inner_residual_drop", "inner_cfl"):
-            num(name, 0.0)
-        num("inner_force_tolerance", 0.0, False)
-        num("divergence_growth", 1.0)
-        for name in ("steps", "inner_iterations"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < 1:
-                raise ValueError(f"unsteady.{name} = {v!r}: must be an integer >= 1")
-        if self.order not in BDF:
-            raise ValueError(f"unsteady.order = {self.order!r}: allowed values are {sorted(BDF)}")
+        check_fields(self, "unsteady")
+
+    @classmethod
+    def from_settings(cls, settings, dt, steps):
+        """The control of a settings object with the inner-iteration fields (``[unsteady]``, an
+        oscillation) for the physical step ``dt`` and ``steps`` steps.
+        """
+        return cls(dt=dt, steps=steps, **inner_settings(settings))
 
 
 class _InnerSolver(SteadySolver):
     """The steady iteration of one physical step: the residual with the physical-time
-    source, forces of the moving body.
+    source, and the forces of the moving body (:func:`cfd.motion.loads.moving_coefficients`)
+    passed through the solver's ``forces_hooks`` like the steady solver's.
     """
 
     src = None          # (ncells, nvar): (a0 V^n U^n + am V^{n-1} U^{n-1}) / dt
@@ -128,6 +109,8 @@ class _InnerSolver(SteadySolver):
         s = self.sys
         R, walls = s.residual(self.W, record=True)
         forces = moving_coefficients(s, walls, self.ref, self.alpha, self.beta, self.pose)
+        for hook in self.forces_hooks:
+            hook(forces)
         Rv = s.to_vector(R)
         self._spatial = Rv.copy()
         if self.src is not None:
@@ -156,22 +139,26 @@ class DualTimeSolver:
     inner : SteadyControl, optional
         Linear-solver settings of the inner iteration (its CFL and stopping fields are
         replaced by those of ``control``).
+    forces_hooks : sequence of callable, optional
+        Observers of the force coefficients of every inner iteration, as
+        :class:`cfd.solver.steady.SteadySolver`'s (e.g. the steady solver's own hooks).
     """
 
     def __init__(self, system, control=UnsteadyControl(), reference=Reference(), alpha=0.0, beta=0.0, moving=None,
-                 inner=SteadyControl()):
+                 inner=SteadyControl(), forces_hooks=()):
         self.sys = system
         self.ctl = control
         self.ref = reference
         self.alpha, self.beta = alpha, beta
         self.moving = moving
         walls = any(bc.is_wall for bc in system.bcs)       # no walls: no forces to converge on
-        ic = dataclasses.replace(inner, cfl_start=control.inner_cfl, cfl_max=control.inner_cfl, cfl_growth=1.0,
+        ic = dataclasses.replace(inner, cfl_start=control.inner_cfl_start or control.inner_cfl,
+                                 cfl_max=control.inner_cfl, cfl_growth=control.inner_cfl_growth,
                                  max_iterations=control.inner_iterations, residual_drop=control.inner_residual_drop,
                                  force_tolerance=control.inner_force_tolerance if walls else 0.0, force_window=2,
                                  stop_on="either",
-                                 freeze_limiter_after=0, local_cfl=False, local_first_order=0.0)
-        self.inner = _InnerSolver(system, ic, reference, alpha, beta)
+                                 freeze_limiter_after=0, local_cfl=control.inner_local_cfl, local_first_order=0.0)
+        self.inner = _InnerSolver(system, ic, reference, alpha, beta, forces_hooks)
         self.W = None            # W^n (padded primitives)
         self.W_old = None        # W^{n-1} (None before the first step)
         self.time = 0.0
@@ -225,12 +212,16 @@ class DualTimeSolver:
         inn.time_diagonal = a1 / dt * V1
         inn.volume = V1
         inn.history, inn.norm0, inn._prev, inn._retries = History(), None, None, 0
-        inn.cfl = c.inner_cfl
+        inn.cfl = c.inner_cfl_start or c.inner_cfl
+        if c.inner_freeze_limiter >= 0:
+            s.frozen_limiter = None
         inn.op._lu_age = inn.op.refactor_every          # fresh factors each step (deterministic restarts)
         inn.op._lu = None
         if inn._tplanes is not None:
             inn._tlu_age = inn.ctl.refactor_every
         inn.initialise([w.copy() for w in self.W])
+        if c.inner_freeze_limiter == 0:
+            inn.freeze_limiter()
         t0 = time.perf_counter()
         try:
             res = inn.run(callback=self._watch)
@@ -266,6 +257,8 @@ class DualTimeSolver:
     def _watch(self, inner):
         """Inner-iteration callback: a residual growing by ``divergence_growth`` is divergence."""
         d = inner.residual_drop
+        if self.ctl.inner_freeze_limiter > 0 and len(inner.history.iteration) == self.ctl.inner_freeze_limiter:
+            inner.freeze_limiter()
         if not d <= self.ctl.divergence_growth:
             from .steady import check_state
             Rv, _ = inner._evaluate()

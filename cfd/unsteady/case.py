@@ -51,10 +51,7 @@ class UnsteadyCase:
                                     f"{settings.motion.type!r} has no period): give unsteady.dt")
             dt = self.motion.period / u.steps_per_period
         steps = u.steps or int(round(u.periods * u.steps_per_period))
-        self.control = UnsteadyControl(dt=dt, steps=steps, inner_iterations=u.inner_iterations,
-                                       inner_residual_drop=u.inner_residual_drop,
-                                       inner_force_tolerance=u.inner_force_tolerance, inner_cfl=u.inner_cfl,
-                                       order=u.order)
+        self.control = UnsteadyControl.from_settings(u, dt, steps)
         c = self.case
         self.moving = MovingGrid(c.grid, self.motion, deformation)
         self.solver = DualTimeSolver(c.system, self.control, c.reference, c.alpha, c.beta, self.moving, c.control)

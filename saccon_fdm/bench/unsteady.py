@@ -1,65 +1,85 @@
 """Benchmark: cost per physical step of a SACCON pitch oscillation (``saccon-fdm bench unsteady``).
 
-Builds the coarse half-span SACCON case (BSL, SLE, alpha0 10 deg, M 0.1743), runs
-``steady_iterations`` steady iterations (a partly converged start: the figure of interest
-is the cost per physical step, not the start), then ``steps`` BDF2 steps of a pitch
-oscillation (5 deg about the MRP, k 0.044, ``steps_per_period`` steps per period) with
-``inner_iterations`` as the cap, and prints per step the inner iterations, their residual
-drop and the wall time, and the mean.  The wall time of one derivative point (3 periods)
-is extrapolated from the measured mean cost per step: an estimate, labelled as such.
+The thesis's derivative point of Table 5.4 at alpha0 10 deg on the coarse half span (SLE, BSL,
+5 deg about the MRP at 1 Hz, M 0.3, Re 1.93e6: k 0.0147): the steady start converged by the
+SACCON controller (read from ``restart`` when that file exists, else computed and written
+there), then ``steps`` BDF2 steps (``steps_per_period`` per period) with the inner iteration of
+:class:`saccon_fdm.oscillation.run.OscillationSettings`; prints per step the inner iterations,
+their residual drop and the wall time, and the mean.  The wall time of one derivative point
+(3 periods) is extrapolated from the measured mean cost per step: an estimate, labelled as such.
 """
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
 __all__ = ["run_bench", "format_bench"]
 
 
-def run_bench(steps=3, steady_iterations=30, steps_per_period=64, inner_iterations=10, level="coarse",
+def run_bench(steps=3, steady_iterations=400, steps_per_period=64, level="coarse", restart=None,
               callback=None) -> dict:
-    """Run the benchmark; returns its figures as a dict."""
+    """Run the benchmark; returns its figures as a dict.
+
+    Parameters
+    ----------
+    restart : path, optional
+        Steady restart of the case: read when it exists, else written after the steady start.
+    """
+    import json
+    from dataclasses import asdict
+
     import numpy as np
 
+    from cfd.io import restart as rst
     from cfd.motion.grid import MovingGrid
     from cfd.solver.dual_time import DualTimeSolver, UnsteadyControl
-    from saccon_fdm.oscillation.run import OscillationSettings, build
-    from saccon_fdm.rans.case import saccon_control
+    from saccon_fdm.oscillation.run import OscillationSettings, build, inner_control
 
-    s = OscillationSettings(mode="pitch", alpha0_deg=10.0, amplitude_deg=5.0, k=0.044, mach=0.1743, level=level,
-                            steps_per_period=steps_per_period, inner_iterations=inner_iterations,
+    s = OscillationSettings(mode="pitch", alpha0_deg=10.0, amplitude_deg=5.0, frequency_hz=1.0, mach=0.3,
+                            reynolds=1.93e6, level=level, steps_per_period=steps_per_period,
                             steady_iterations=steady_iterations)
     t0 = time.perf_counter()
     steady, motion = build(s)
     setup = time.perf_counter() - t0
     t1 = time.perf_counter()
-    steady.run()
+    if restart is not None and Path(restart).is_file():
+        W = steady.sys.new_state()
+        rst.load_into(steady.sys, W, rst.read_restart(restart))
+        how, n_steady = f"read from {restart}", 0
+    else:
+        r = steady.run()
+        W, n_steady = steady.W, r.iterations
+        how = f"computed: {r.reason} after {r.iterations} iterations, drop {steady.residual_drop:.1e}"
+        if restart is not None:
+            rst.write_restart(restart, steady.sys, W, json.dumps({"oscillation": asdict(s)}), r.iterations,
+                              steady.cfl, steady.history)
     t_steady = time.perf_counter() - t1
     ref = steady.ref.__class__(steady.ref.area, steady.ref.length, steady.ref.span, tuple(motion.pivot))
-    ctl = UnsteadyControl(dt=motion.period / steps_per_period, steps=steps, inner_iterations=inner_iterations,
-                          inner_residual_drop=s.inner_residual_drop, inner_force_tolerance=s.inner_force_tolerance,
-                          inner_cfl=s.inner_cfl)
+    ctl = UnsteadyControl.from_settings(s, motion.period / steps_per_period, steps)
     d = DualTimeSolver(steady.sys, ctl, ref, steady.alpha, steady.beta, MovingGrid(steady.grid.grid, motion),
-                       saccon_control(local_cfl=False, freeze_limiter_after=0))
+                       inner_control(), forces_hooks=steady.forces_hooks)
     steady.sys.frozen_limiter = None
-    d.initialise(steady.W)
+    d.initialise(W)
     d.run(callback=callback)
     rec = d.records
     per_step = np.array([r["wall_time"] for r in rec])
     inner = np.array([r["inner_iterations"] for r in rec])
-    return {"cells": steady.grid.ncells, "setup_s": setup, "steady_iterations": steady_iterations,
+    return {"cells": steady.grid.ncells, "setup_s": setup, "steady_start": how, "steady_iterations": n_steady,
             "steady_s": t_steady, "steps": len(rec), "inner_iterations": inner.tolist(),
             "inner_drop": [r["inner_drop"] for r in rec], "step_s": per_step.tolist(),
             "mean_step_s": float(per_step.mean()), "mean_inner_iterations": float(inner.mean()),
             "s_per_inner_iteration": float(per_step.sum() / max(inner.sum(), 1)),
             "estimated_point_s": float(per_step.mean() * 3 * steps_per_period), "steps_per_period": steps_per_period,
+            "k": s.reduced_frequency, "inner": {k: getattr(s, k) for k in ("inner_iterations", "inner_residual_drop",
+                                                                          "inner_cfl", "inner_freeze_limiter")},
             "goal_point_s": 1800.0, "goal_inner_iterations": 10}
 
 
 def format_bench(i: dict) -> str:
     """Text report of an unsteady benchmark result ``i`` (setup, steady start and per-step costs)."""
-    lines = [f"SACCON coarse half span ({i['cells']} cells), pitch 5 deg k 0.044 about the MRP, alpha0 10 deg, "
-             f"{i['steps_per_period']} steps/period; setup {i['setup_s']:.1f} s, {i['steady_iterations']} steady "
-             f"iterations {i['steady_s']:.1f} s"]
+    lines = [f"SACCON coarse half span ({i['cells']} cells), Table 5.4 point: pitch 5 deg at 1 Hz (k {i['k']:.4f}) "
+             f"about the MRP, alpha0 10 deg, M 0.3, {i['steps_per_period']} steps/period; setup {i['setup_s']:.1f} s, "
+             f"steady start {i['steady_start']} ({i['steady_s']:.1f} s); inner {i['inner']}"]
     for n, (it, dr, t) in enumerate(zip(i["inner_iterations"], i["inner_drop"], i["step_s"]), start=1):
         lines.append(f"  step {n}: {it} inner iterations, drop {dr:.1e}, {t:.1f} s")
     lines.append(f"  mean {i['mean_step_s']:.1f} s per physical step, {i['mean_inner_iterations']:.1f} inner "

@@ -26,6 +26,8 @@ def add_parser(sub) -> None:
     p.add_argument(
         "--threads", type=int, default=1, help="rans: worker threads (residual, plane LUs); 0 = one per core"
     )
+    p.add_argument("--steady-restart", default=None, metavar="FILE",
+                   help="unsteady: steady start read from FILE when it exists, else computed and written there")
     p.add_argument("--json", action="store_true")
     p.set_defaults(func=_bench)
 
@@ -37,7 +39,7 @@ def _bench(args) -> int:
 
         if args.steps < 1:
             raise SystemExit(f"saccon-fdm bench: --steps = {args.steps}: must be >= 1")
-        info = run_unsteady(steps=args.steps, level=args.level)
+        info = run_unsteady(steps=args.steps, level=args.level, restart=args.steady_restart)
         emit(info, args.json, fmt_unsteady(info))
         return 0
     if args.what == "rans":

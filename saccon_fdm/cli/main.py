@@ -17,6 +17,7 @@ from saccon_fdm.cli import (
     cfd_cmd,
     check_cmd,
     demo_cmd,
+    derivatives_cmd,
     export_cmd,
     geometry_cmd,
     grid_cmd,
@@ -41,6 +42,7 @@ COMMANDS = {
     "campaign": campaign_cmd,
     "grid": grid_cmd,
     "report": report_cmd,
+    "derivatives": derivatives_cmd,
 }
 """Command name -> module with ``add_parser(subparsers)`` and ``run(args)``."""
 

@@ -36,7 +36,8 @@ def oscillate_parser() -> argparse.ArgumentParser:
     p.add_argument("--config", default="sle")
     p.add_argument("--periods", type=int, default=3)
     p.add_argument("--steps-per-period", type=int, default=64)
-    p.add_argument("--inner-iterations", type=int, default=10)
+    p.add_argument("--inner-iterations", type=int, default=None,
+                   help="cap of inner iterations per step (default: that of the settings)")
     p.add_argument("--out", required=True, help="run directory (checkpoint, history.csv, derivatives.json)")
     p.add_argument("--json", action="store_true")
     return p
@@ -53,7 +54,8 @@ def oscillate(argv) -> int:
         s = OscillationSettings(mode=a.mode, alpha0_deg=a.alpha0, amplitude_deg=a.amplitude, k=a.k or 0.0,
                                 frequency_hz=a.frequency or 0.0, mach=a.mach, reynolds=a.reynolds, pivot_x=a.pivot,
                                 config=a.config, level=a.level, periods=a.periods,
-                                steps_per_period=a.steps_per_period, inner_iterations=a.inner_iterations)
+                                steps_per_period=a.steps_per_period,
+                                **({} if a.inner_iterations is None else {"inner_iterations": a.inner_iterations}))
     except ValueError as e:
         print(f"saccon-fdm cfd oscillate: {e}", file=sys.stderr)
         return 2

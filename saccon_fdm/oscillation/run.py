@@ -29,6 +29,9 @@ from pathlib import Path
 
 import numpy as np
 
+from cfd.fields import SettingsError, check_fields, setting
+from cfd.motion.settings import InnerIterationSettings
+
 from .derivatives import dynamic_derivatives
 
 MODES = {"pitch": ("q", ("CL", "Cm", "CD"), "half"), "roll": ("p", ("Cl", "Cn", "CY"), "full"),
@@ -37,50 +40,37 @@ R_AIR = 287.05
 
 
 @dataclass(frozen=True)
-class OscillationSettings:
+class OscillationSettings(InnerIterationSettings):
     """One forced-oscillation run (validated on construction; angles in degrees).
 
     Give exactly one of ``k`` and ``frequency_hz``.  ``pivot_x`` [m] defaults to the moment
-    reference point of the model (the thesis's CG rotation point).
+    reference point of the model (the thesis's CG rotation point).  The inner-iteration
+    fields (``inner_iterations``, ``inner_cfl``, ...) and their defaults are those of
+    :class:`cfd.motion.settings.InnerIterationSettings`.
     """
 
-    mode: str = "pitch"
-    alpha0_deg: float = 10.0
-    amplitude_deg: float = 5.0
-    k: float = 0.0
-    frequency_hz: float = 0.0
-    mach: float = 0.1743
-    reynolds: float = 1.6e6
-    pivot_x: float | None = None
+    mode: str = setting("pitch", choices=tuple(MODES))
+    alpha0_deg: float = setting(10.0, lo=-15.0, hi=30.0)
+    amplitude_deg: float = setting(5.0, lo=0.0, hi=15.0, lo_open=True)
+    k: float = setting(0.0, lo=0.0, doc="reduced frequency omega l_ref / (2 V); 0 = give frequency_hz")
+    frequency_hz: float = setting(0.0, lo=0.0, doc="frequency [Hz]; 0 = give k")
+    mach: float = setting(0.1743, lo=0.05, hi=0.6)
+    reynolds: float = setting(1.6e6, lo=1e4, hi=1e9, doc="Reynolds number on c_ref")
+    pivot_x: float | None = setting(None, doc="x of the rotation axis [m]; None = the MRP")
     config: str = "sle"
     level: str = "coarse"
     model: str = "bsl"
-    periods: int = 3
-    steps_per_period: int = 64
-    inner_iterations: int = 10
-    inner_residual_drop: float = 1e-3
-    inner_force_tolerance: float = 1e-5
-    inner_cfl: float = 1000.0
-    temperature_k: float = 288.15
-    steady_iterations: int = 400
+    periods: int = setting(3, lo=2, integer=True,
+                           doc="periods to run (the derivatives use the last one, the first is the transient)")
+    steps_per_period: int = setting(64, lo=8, integer=True)
+    temperature_k: float = setting(288.15, lo=100.0, hi=400.0)
+    steady_iterations: int = setting(400, lo=0, integer=True, doc="cap of the steady start's iterations")
 
     def __post_init__(self):
-        if self.mode not in MODES:
-            raise ValueError(f"mode = {self.mode!r}: allowed values are {sorted(MODES)}")
+        check_fields(self, "oscillation")
         if (self.k > 0) == (self.frequency_hz > 0):
-            raise ValueError(f"k = {self.k!r}, frequency_hz = {self.frequency_hz!r}: give exactly one (> 0)")
-        for name, lo, hi in (("alpha0_deg", -15.0, 30.0), ("amplitude_deg", 0.0, 15.0), ("mach", 0.05, 0.6),
-                             ("reynolds", 1e4, 1e9), ("temperature_k", 100.0, 400.0)):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and lo <= v <= hi) or (name == "amplitude_deg" and v == 0):
-                raise ValueError(f"{name} = {v!r}: must lie in {'(' if name == 'amplitude_deg' else '['}{lo}, {hi}]")
-        for name, lo in (("periods", 1), ("steps_per_period", 8), ("inner_iterations", 1), ("steady_iterations", 0)):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < lo:
-                raise ValueError(f"{name} = {v!r}: must be an integer >= {lo}")
-        for name in ("inner_residual_drop", "inner_cfl"):
-            if not getattr(self, name) > 0:
-                raise ValueError(f"{name} = {getattr(self, name)!r}: must be > 0")
+            raise SettingsError(f"oscillation.k = {self.k!r}, oscillation.frequency_hz = {self.frequency_hz!r}: "
+                                f"give exactly one (> 0)")
 
     @property
     def l_ref(self) -> float:
@@ -142,6 +132,15 @@ def derivatives_from_history(h: dict, settings: OscillationSettings, omega: floa
             "periodic": bool(per) and all(v < 0.01 for v in per.values())}
 
 
+def inner_control():
+    """The linear-solver settings of the SACCON inner iteration: the SACCON controller's
+    (:func:`saccon_fdm.rans.case.saccon_control`; its CFL, stop rule, per-cell CFL and limiter
+    freezing are replaced by the inner-iteration fields of the oscillation settings).
+    """
+    from saccon_fdm.rans.case import saccon_control
+    return saccon_control(local_cfl=False, freeze_limiter_after=0)
+
+
 def run_oscillation(settings: OscillationSettings, out_dir, callback=None) -> dict:
     """Run (or continue) one forced oscillation; returns the summary (also ``derivatives.json``)."""
     from cfd.io import restart as rst
@@ -149,7 +148,6 @@ def run_oscillation(settings: OscillationSettings, out_dir, callback=None) -> di
     from cfd.motion.grid import MovingGrid
     from cfd.solver.dual_time import DualTimeSolver, UnsteadyControl
     from cfd.unsteady.history import read_history, write_history
-    from saccon_fdm.rans.case import saccon_control
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -158,11 +156,10 @@ def run_oscillation(settings: OscillationSettings, out_dir, callback=None) -> di
     system = steady.sys
     ref = steady.ref.__class__(steady.ref.area, steady.ref.length, steady.ref.span, tuple(motion.pivot))
     n = settings.steps_per_period
-    ctl = UnsteadyControl(dt=motion.period / n, steps=settings.periods * n, inner_iterations=settings.inner_iterations,
-                          inner_residual_drop=settings.inner_residual_drop,
-                          inner_force_tolerance=settings.inner_force_tolerance, inner_cfl=settings.inner_cfl)
-    inner = saccon_control(local_cfl=False, freeze_limiter_after=0)
-    solver = DualTimeSolver(system, ctl, ref, steady.alpha, steady.beta, MovingGrid(steady.grid.grid, motion), inner)
+    ctl = UnsteadyControl.from_settings(settings, motion.period / n, settings.periods * n)
+    inner = inner_control()
+    solver = DualTimeSolver(system, ctl, ref, steady.alpha, steady.beta, MovingGrid(steady.grid.grid, motion), inner,
+                           forces_hooks=steady.forces_hooks)
     ck, sr = out / "oscillation.npz", out / "steady_restart.npz"
     prov = json.dumps({"oscillation": asdict(settings), "k": settings.reduced_frequency})
     if ck.exists():
