@@ -37,16 +37,18 @@ def steady_state(system, alpha, iterations=60):
 
 
 def pitching(mach=0.15, k=0.1, amplitude_deg=1.0, steps_per_period=32, inner_iterations=12,
-             inner_residual_drop=1e-6, inner_force_tolerance=1e-7, coarsen_by=2, matrix_free=True, phase_deg=0.0):
+             inner_residual_drop=1e-6, inner_force_tolerance=1e-7, coarsen_by=2, matrix_free=True, phase_deg=0.0,
+             **inner):
     """A dual-time solver of the airfoil pitching about the quarter chord, started from the
-    steady solution at alpha 0, and the motion.
+    steady solution at alpha 0, and the motion (constant pseudo CFL 1e4, no per-cell CFL
+    reduction: the settings of the verification figures; ``inner`` overrides inner fields).
     """
     g, s, a = airfoil_system(mach, 0.0, coarsen_by)
     m = make_motion("pitch", amplitude_deg=amplitude_deg, k=k, c_ref=1.0, pivot=(0.25, 0.0, 0.0), phase_deg=phase_deg)
     dt = m.period / steps_per_period
     ctl = UnsteadyControl(dt=dt, steps=10 * steps_per_period, inner_iterations=inner_iterations,
                           inner_residual_drop=inner_residual_drop, inner_force_tolerance=inner_force_tolerance,
-                          inner_cfl=1e4)
+                          **{"inner_cfl": 1e4, "inner_local_cfl": False, **inner})
     d = DualTimeSolver(s, ctl, REF, a, 0.0, MovingGrid(g, m), SteadyControl(max_update=0.5, matrix_free=matrix_free))
     d.place_grid(0.0)                      # the pose of t = 0 (rotated by the phase)
     d.initialise(steady_start(s, a, phase_deg))

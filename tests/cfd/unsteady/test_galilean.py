@@ -31,7 +31,8 @@ def test_translating_grid_gives_the_steady_forces():
     g2, s2, _ = airfoil_system(mach, alpha_deg, freestream=still)
     m = make_motion("translation", velocity=tuple(-vinf))
     d = DualTimeSolver(s2, UnsteadyControl(dt=0.25, steps=8, inner_iterations=15, inner_residual_drop=1e-8,
-                                           inner_force_tolerance=1e-9, inner_cfl=1e4),
+                                           inner_force_tolerance=1e-9, inner_cfl=1e4,
+                                           inner_local_cfl=False),
                        REF, a, 0.0, MovingGrid(g2, m), SteadyControl(matrix_free=True, max_update=0.5))
     W = [w.copy() for w in Ws]
     for w in W:

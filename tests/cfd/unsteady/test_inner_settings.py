@@ -43,3 +43,17 @@ def test_case_file_section_uses_the_declarations():
         from_dict({"grid": {"file": "g.p2dfmt"}, "unsteady": {"inner_local_cfl": 1}})
     with pytest.raises(SettingsError, match="unknown key"):
         from_dict({"grid": {"file": "g.p2dfmt"}, "unsteady": {"inner_cfl_max": 1.0}})
+
+
+def test_pseudo_cfl_ramp_restarts_every_step():
+    """``inner_cfl_start`` 10 growing by 2 per inner iteration up to ``inner_cfl`` 50, from the
+    start of each physical step (inviscid NACA 0012, 57x17, pitching; the CFL history of the
+    inner iterations is the reference, exactly).
+    """
+    from ._airfoil import pitching
+
+    d, _ = pitching(k=0.5, steps_per_period=24, inner_iterations=5, inner_residual_drop=1e-12,
+                    inner_force_tolerance=0.0, inner_cfl=50.0, inner_cfl_start=10.0, inner_cfl_growth=2.0)
+    for _ in range(2):
+        d.advance()
+        assert d.last_inner.cfl == [10.0, 20.0, 40.0, 50.0, 50.0, 50.0]
