@@ -11,7 +11,15 @@ volumes, :mod:`cfd.motion.grid`, so the discrete GCL holds).  The pseudo-time it
 is the steady solver's (:class:`cfd.solver.steady.SteadySolver`): the same residual,
 Jacobian, linear solvers and preconditioners, with ``a1 V^{n+1} / dt`` added to the
 implicit diagonal (``SteadySolver.time_diagonal``) for the mean flow and the
-turbulence equations alike, and a constant pseudo CFL (``inner_cfl``).
+turbulence equations alike, and a pseudo CFL ``inner_cfl`` (constant, or a ramp from
+``inner_cfl_start`` by ``inner_cfl_growth`` per inner iteration, restarted every step).
+The limiter is frozen at each step's first inner iterate (``inner_freeze_limiter``:
+:class:`cfd.numerics.reconstruction.FrozenLimiter`), so the step's equations are smooth in the
+state and the defect-correction iteration converges instead of locking into the limiter's
+limit cycle (on the SACCON grids it did not converge otherwise); a one-step lag of the
+limiter values only, nothing on a linear scheme.  With ``inner_local_cfl`` the steady
+controller's per-cell CFL reduction is on, its factors carried from step to step (and
+checkpointed).
 
 Inner convergence per step: the largest residual drop over the equations below
 ``inner_residual_drop`` (relative to the first inner iteration of the step), or the
@@ -28,6 +36,8 @@ state of the last completed step and the checkpoint on disk is that of a good st
 
 References
 ----------
+V. Venkatakrishnan, Convergence to steady state solutions of the Euler equations on
+unstructured grids with limiters, J. Comput. Phys. 118 (1995) 120-130 (limiter freezing).
 A. Jameson, Time dependent calculations using multigrid, with applications to unsteady
 flows past airfoils and wings, AIAA Paper 91-1596, 1991 (dual time stepping).
 J. Blazek, Computational Fluid Dynamics, 3rd ed., 2015, Sec. 6.3 (dual time stepping,
