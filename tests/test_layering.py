@@ -283,9 +283,9 @@ def test_cfd_imports_no_private_names():
 
 
 def test_fitting_a_store_does_not_import_adaptive_sampling():
-    """(f) ``surrogate.fit`` and ``surrogate.tables`` (fitting a finished store) do not depend on adaptive sampling.
+    """(f) ``surrogate.fit``, ``surrogate.tables``, ``surrogate.store_tables`` (fitting a store) need no sampling loop.
 
-    Neither imports ``surrogate.adaptive``, statically or at run time.
+    None imports ``surrogate.adaptive``, statically or at run time.
     """
     def closure(start):
         seen, todo = set(), [start]
@@ -296,11 +296,12 @@ def test_fitting_a_store_does_not_import_adaptive_sampling():
             seen.add(m)
             todo.extend(t for t, _, _ in imports(m) if t in modules() and not _is_package(t))
         return seen
-    for start in ("saccon_fdm.surrogate.fit", "saccon_fdm.surrogate.tables"):
+    for start in ("saccon_fdm.surrogate.fit", "saccon_fdm.surrogate.tables", "saccon_fdm.surrogate.store_tables",
+                  "saccon_fdm.surrogate.store_report"):
         assert "saccon_fdm.surrogate.adaptive" not in closure(start), start
     # and at run time, through the package's __init__ (which loads its names on first use)
     code = (
-        "import sys, saccon_fdm.surrogate.tables; "
+        "import sys, saccon_fdm.surrogate.tables, saccon_fdm.surrogate.store_report; "
         "print(sorted(m for m in sys.modules if m.endswith('surrogate.adaptive') or "
         "m.startswith('saccon_fdm.campaign')))"
     )

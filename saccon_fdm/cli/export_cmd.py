@@ -20,6 +20,8 @@ def add_parser(sub) -> None:
         default="auto",
         help="CG aft of the apex, model scale [m], or 'auto' (trims without vectoring at 79.2 m/s)",
     )
+    j.add_argument("--name", default="SACCON", help="aircraft name: folder aircraft/NAME, scripts/name_*.xml "
+                                                   "(default SACCON)")
     j.add_argument("--json", action="store_true")
     j.set_defaults(func=_jsbsim)
     d = s.add_parser("daveml", help="DAVE-ML (AIAA S-119) aerodynamic model with check cases")
@@ -40,11 +42,12 @@ def add_parser(sub) -> None:
 
 def _jsbsim(args) -> int:
     from saccon_fdm.export.jsbsim import export_jsbsim
+    from saccon_fdm.export.jsbsim.package import ExportSettings
     from saccon_fdm.flight.placement import resolve_cg
 
     tables = load_tables(args.tables)
     aircraft = resolve_cg(args.cg, tables)
-    files = export_jsbsim(tables, aircraft, args.root)
+    files = export_jsbsim(tables, aircraft, args.root, ExportSettings(name=args.name))
     info = {
         "root": args.root,
         "files": [str(f) for f in files],

@@ -21,6 +21,10 @@ def add_parser(sub) -> None:
     b.add_argument("--low-fidelity", default=None, metavar="SOURCE",
                    help="with --from-store: fuse the store's RANS samples with this source's (vlm)")
     b.add_argument("--level", default="coarse", help="with --low-fidelity: grid level of the RANS samples")
+    b.add_argument("--fusion", default="auto", choices=("auto", "mfk", "correction"),
+                   help="with --low-fidelity: model of each space (auto: chosen from the samples, see docs)")
+    b.add_argument("--kriging-starts", type=int, default=5, metavar="N",
+                   help="with --from-store: multistart count of the Kriging likelihood (default 5)")
     b.add_argument("--config", default="sle", help="sle or rle (default sle)")
     b.add_argument("--out", required=True, help="output directory")
     b.add_argument("--coarse", action="store_true", help="5 deg breakpoints (fast, for tests)")
@@ -55,25 +59,18 @@ def _build(args) -> int:
     samples = None
     if args.from_store:
         from saccon_fdm.store.sqlite_store import SampleStore
+        from saccon_fdm.surrogate.kriging import KrigingSettings
         from saccon_fdm.surrogate.tables import kriging_source_from_store
 
         # Kriging of the static tables; the rate derivatives come from the low-fidelity source
         rates = make_source("vlm", configuration=args.config)
+        if args.kriging_starts < 1:
+            raise ValueError(f"--kriging-starts = {args.kriging_starts}: must be >= 1")
+        kriging = KrigingSettings(n_start=args.kriging_starts)
         if args.low_fidelity is not None:
-            from saccon_fdm.rans.source import LEVEL_INDEX
-            from saccon_fdm.surrogate.fused_campaign import fused_source_from_store
-
-            if args.low_fidelity != "vlm":
-                raise ValueError(f"--low-fidelity = {args.low_fidelity!r}: allowed ['vlm']")
-            if args.level not in LEVEL_INDEX:
-                raise ValueError(f"--level = {args.level!r}: allowed {sorted(LEVEL_INDEX)}")
-            if not Path(args.from_store).exists():
-                raise FileNotFoundError(f"--from-store = {args.from_store!r}: no sample store there")
-            with SampleStore(args.from_store) as db:
-                source = fused_source_from_store(db, configuration=args.config, high_level=LEVEL_INDEX[args.level],
-                                                 rate_source=rates)
-        else:
-            source = kriging_source_from_store(args.from_store, configuration=args.config, rate_source=rates)
+            return _build_fused(args, bp, kriging, t0)
+        source = kriging_source_from_store(args.from_store, configuration=args.config, rate_source=rates,
+                                           kriging=kriging)
         with SampleStore(args.from_store) as db:
             samples = db.to_dataframe(status="done", configuration=args.config)
     else:
@@ -95,6 +92,42 @@ def _build(args) -> int:
         "plots": files,
     }
     emit(info, args.json, f"tables ({model.provenance.label}) written to {out} in {elapsed:.1f} s")
+    return 0
+
+
+def _build_fused(args, bp, kriging, t0) -> int:
+    """``tables build --from-store S --low-fidelity vlm``: the fused table set with its provenance files."""
+    from saccon_fdm.rans.source import LEVEL_INDEX
+    from saccon_fdm.surrogate.store_report import write_store_tables
+    from saccon_fdm.surrogate.store_tables import StoreTableSettings, build_store_tables
+
+    if args.low_fidelity != "vlm":
+        raise ValueError(f"--low-fidelity = {args.low_fidelity!r}: allowed ['vlm']")
+    if args.level not in LEVEL_INDEX:
+        raise ValueError(f"--level = {args.level!r}: allowed {sorted(LEVEL_INDEX)}")
+    if not Path(args.from_store).exists():
+        raise FileNotFoundError(f"--from-store = {args.from_store!r}: no sample store there")
+    settings = StoreTableSettings(configuration=args.config, high_level=LEVEL_INDEX[args.level], fusion=args.fusion,
+                                  kriging=kriging)
+    result = build_store_tables(args.from_store, settings, bp)
+    out = write_store_tables(result, args.out)
+    elapsed = time.perf_counter() - t0
+    files = []
+    if args.plots:
+        from saccon_fdm.plots.rans_tables import plot_store_tables
+
+        low = load_tables(None) if args.config == "sle" else None      # the embedded vortex-lattice tables
+        files = [str(f) for f in plot_store_tables(result.tables, result.samples, Path(args.out) / "plots", low)]
+    spaces = {k: {"method": e["method"], "n_fit": e["n_fit"], "n_holdout": e["n_holdout"]}
+              for k, e in result.report["spaces"].items()}
+    info = {"out": str(out), "source": "kriging", "fidelity": result.tables.fidelity, "configuration": args.config,
+            "spaces": spaces, "validity": result.report["validity"], "build_time_s": elapsed, "plots": files}
+    text = [f"fused tables written to {out} in {elapsed:.1f} s"]
+    text += [f"  {k}: {e['method']} ({result.report['spaces'][k]['reason']}), {e['n_holdout']} hold-out"
+             for k, e in spaces.items()]
+    text.append("  validated range: " + ", ".join(f"{k} [{lo:g}, {hi:g}]"
+                                                   for k, (lo, hi) in result.report["validity"].items()))
+    emit(info, args.json, "\n".join(text))
     return 0
 
 

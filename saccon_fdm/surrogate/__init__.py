@@ -14,6 +14,7 @@ _WHERE = {
     "kriging": ("Kriging", "KrigingSettings"),
     "multifidelity": ("MultiFidelityKriging",),
     "registry": ("CORRELATIONS", "REGRESSIONS"),
+    "store_tables": ("StoreTableSettings", "build_store_tables"),
     "table_campaign": ("THESIS_BUDGETS", "run_table_campaign", "split_budget"),
     "tables": ("KrigingSource", "SpaceFit", "fit_table_spaces", "kriging_source_from_store"),
     "validation": ("LeaveOneOutReport", "leave_one_out"),

@@ -48,15 +48,13 @@ from saccon_fdm.surrogate.envelope import BASELINE_SPACE, CONTROL_SPACE, TableSp
 from saccon_fdm.surrogate.fit import fit_space
 from saccon_fdm.surrogate.infill import infill_score
 from saccon_fdm.surrogate.kriging import KrigingSettings
+from saccon_fdm.surrogate.samples import HOLDOUT, excluded_rows, holdout_errors, load_samples, regular_grid
 from saccon_fdm.surrogate.tables import fit_fused_space
 
 __all__ = ["FusedSettings", "FusedProgress", "run_fused_campaign", "accuracy_report", "load_samples", "HOLDOUT",
            "fused_source_from_store"]
 
 log = logging.getLogger(__name__)
-
-HOLDOUT = "holdout-"
-"""Prefix of the campaign label of hold-out samples (``holdout-baseline``, ``holdout-control``)."""
 
 SPACES = (BASELINE_SPACE, CONTROL_SPACE)
 
@@ -131,46 +129,11 @@ class FusedProgress:
     last_status: str
 
 
-def load_samples(store: SampleStore, space: TableSpace, *, source: str, configuration: str, level: int):
-    """The store's rows of ``source`` in ``space``, split into fitted, hold-out and excluded.
-
-    Returns
-    -------
-    dict
-        ``{"fit": (X, Y, ids), "holdout": (X, Y, ids), "excluded": DataFrame}``: fitted rows are
-        done, converged (or without a convergence flag) and not hold-out; hold-out rows are the
-        converged ones labelled :data:`HOLDOUT` + space; excluded are failed or non-converged
-        rows (hold-out or not) and pending/running ones.
-    """
-    df = space.select(store.to_dataframe(source=source, configuration=configuration, level=level))
-    ok = (df.status == "done") & (df.converged.to_numpy(dtype=float) != 0.0)
-    hold = (df.campaign == HOLDOUT + space.name).to_numpy()
-
-    def arrays(mask):
-        sub = df[mask]
-        return (sub[list(space.variables)].to_numpy(dtype=float), sub[list(COEFFICIENTS)].to_numpy(dtype=float),
-                sub.id.astype(int).tolist())
-
-    return {"fit": arrays(ok & ~hold), "holdout": arrays(ok & hold), "excluded": df[~ok]}
-
-
-def _low_grid(space: TableSpace, n: tuple) -> np.ndarray:
-    axes = [np.linspace(lo, hi, k) for (lo, hi), k in zip(space.bounds, n)]
-    g = np.meshgrid(*axes, indexing="ij")
-    return np.column_stack([a.ravel() for a in g])
-
-
 def _sobol(space: TableSpace, n: int, seed: int) -> np.ndarray:
     if n == 0:
         return np.empty((0, space.n_dim))
     m = max(1, int(math.ceil(math.log2(max(n, 2)))))
     return space.from_unit(qmc.Sobol(space.n_dim, scramble=True, seed=seed).random_base2(m)[:n])
-
-
-def _errors(pred: np.ndarray, Y: np.ndarray) -> dict:
-    d = pred - Y
-    return {c: {"rms": float(np.sqrt(np.mean(d[:, j] ** 2))), "max_abs": float(np.max(np.abs(d[:, j])))}
-            for j, c in enumerate(COEFFICIENTS)}
 
 
 def _fit_models(fit, low, space, kriging):
@@ -210,27 +173,6 @@ def accuracy_report(store: SampleStore, *, high_source: str, low_source: str, co
     return out
 
 
-def _excluded(df, space) -> list:
-    out = []
-    for r in df.itertuples():
-        reason = (
-            r.reason
-            if isinstance(r.reason, str)
-            else (r.error.strip().splitlines()[-1][:200] if isinstance(r.error, str) and r.error.strip() else None)
-        )
-        out.append(
-            {
-                "id": int(r.id),
-                "status": r.status,
-                "converged": None if r.converged != r.converged else bool(r.converged),
-                "reason": reason,
-                "campaign": r.campaign,
-                **{v: float(getattr(r, v)) for v in space.variables},
-            }
-        )
-    return out
-
-
 def _space_report(store, space, high_source, low_source, configuration, high_level, low_level, low, kriging):
     """(report entry of one space, fused model or None)."""
     from saccon_fdm.store.records import conditions_from_inputs
@@ -240,15 +182,15 @@ def _space_report(store, space, high_source, low_source, configuration, high_lev
     Xh, Yh, _ = hi["holdout"]
     fused, high = _fit_models(hi["fit"], lo["fit"], space, kriging)
     entry = {"n_high": len(hi["fit"][0]), "n_low": len(lo["fit"][0]), "n_holdout": len(Xh),
-             "fused": None, "high_only": None, "low_only": None, "excluded": _excluded(hi["excluded"], space)}
+             "fused": None, "high_only": None, "low_only": None, "excluded": excluded_rows(hi["excluded"], space)}
     if len(Xh):
         if fused is not None:
-            entry["fused"] = _errors(fused.predict(Xh), Yh)
+            entry["fused"] = holdout_errors(fused.predict(Xh), Yh)
         if high is not None:
-            entry["high_only"] = _errors(high.predict(Xh), Yh)
+            entry["high_only"] = holdout_errors(high.predict(Xh), Yh)
         inputs = space.sample_inputs(Xh, source=low_source, fidelity="low", configuration=configuration)
         pred = low.evaluate(conditions_from_inputs(inputs)).as_dict()
-        entry["low_only"] = _errors(np.column_stack([pred[c] for c in COEFFICIENTS]), Yh)
+        entry["low_only"] = holdout_errors(np.column_stack([pred[c] for c in COEFFICIENTS]), Yh)
     return entry, fused
 
 
@@ -315,7 +257,7 @@ def run_fused_campaign(high: AeroSource, low: AeroSource, store: SampleStore, se
             continue
         budget = settings.budget[space.name]
         # 1. low fidelity, dense
-        compute(low, _low_grid(space, settings.low_grid), space, low_level, f"low-{space.name}")
+        compute(low, regular_grid(space, settings.low_grid), space, low_level, f"low-{space.name}")
         # 2. hold-out
         hold_pts = _sobol(space, settings.holdout, settings.seed + 101 + k)
         compute(high, hold_pts, space, high_level, HOLDOUT + space.name)

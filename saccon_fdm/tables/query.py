@@ -38,9 +38,11 @@ def table_provenance(model: AeroTableModel) -> dict:
             "model": fit.get("model"),
             "n_samples": fit.get("n_samples"),
         }
-        if fit.get("low_fidelity_sample_ids"):
+        if fit.get("method"):
+            entry["method"] = fit["method"]
+        if fit.get("low_fidelity_sample_ids") or entry["fidelity"] == "fused":
             entry.update(fidelity="fused", low_fidelity_source=fit.get("low_source"),
-                         n_low_fidelity_samples=len(fit["low_fidelity_sample_ids"]))
+                         n_low_fidelity_samples=len(fit.get("low_fidelity_sample_ids") or []))
         out["tables"][group] = entry
     rate = src.get("rate_source") if kriging else None
     if model.dynamic:

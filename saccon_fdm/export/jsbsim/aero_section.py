@@ -16,7 +16,7 @@ from saccon_fdm.export.jsbsim.xml import comment, fmt, sub
 from saccon_fdm.tables.model import DYNAMIC_TERMS, AeroTableModel
 from saccon_fdm.tables.table import Table
 
-__all__ = ["aerodynamics_section", "AXIS_OF", "LOOKUP", "VALIDITY", "rate_limits"]
+__all__ = ["aerodynamics_section", "AXIS_OF", "LOOKUP", "VALIDITY", "rate_limits", "validity_ranges"]
 
 AXIS_OF = {"CD": "DRAG", "CY": "SIDE", "CL": "LIFT", "Cl": "ROLL", "Cm": "PITCH", "Cn": "YAW"}
 _LENGTH = {"CD": None, "CY": None, "CL": None, "Cl": "metrics/bw-ft", "Cm": "metrics/cbarw-ft", "Cn": "metrics/bw-ft"}
@@ -104,11 +104,20 @@ def rate_limits(model: AeroTableModel) -> dict:
     return {"p_hat": step, "q_hat": step, "r_hat": step}
 
 
-def _validity_flags(parent, model: AeroTableModel) -> None:
-    """One flag per input outside the sampled range (the tables' breakpoints: the campaigns
-    sample the corners of the envelope) or rate outside the range of the derivatives.
+def validity_ranges(model: AeroTableModel) -> dict:
+    """Sampled range of each table input [table units]: the box of the high-fidelity samples
+    when the provenance records one (``settings["validity"]``, tables built from a store),
+    else the tables' breakpoint range (the campaigns sample the corners of the envelope).
     """
-    for axis, (lo, hi) in model.envelope.items():
+    recorded = (model.provenance.settings or {}).get("validity") or {}
+    return {axis: tuple(float(v) for v in recorded.get(axis, bounds)) for axis, bounds in model.envelope.items()}
+
+
+def _validity_flags(parent, model: AeroTableModel) -> None:
+    """One flag per input outside the sampled range (:func:`validity_ranges`) or rate outside
+    the range of the derivatives.
+    """
+    for axis, (lo, hi) in validity_ranges(model).items():
         fn = etree.SubElement(parent, "function", name=VALIDITY[axis])
         sub(fn, "description", f"1 when {LOOKUP[axis]} lies outside the sampled range [{lo:g}, {hi:g}]")
         either = etree.SubElement(fn, "or")

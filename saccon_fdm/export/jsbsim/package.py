@@ -99,6 +99,18 @@ def _fileheader(root, tables: AeroTableModel, aircraft: FullScaleAircraft) -> No
             "note",
             "LOW FIDELITY aerodynamic tables (vortex lattice + Polhamus vortex lift + skin friction estimate)",
         )
+    if prov.source == "kriging":                                # built from sample stores: name every table's origin
+        from saccon_fdm.tables.query import table_provenance
+
+        for group, t in table_provenance(tables)["tables"].items():
+            how = f", {t['method']}" if t.get("method") not in (None, "low") else ""
+            low = f" with {t['low_fidelity_source']}" if t.get("low_fidelity_source") else ""
+            count = f", {t['n_samples']} samples" if t.get("n_samples") else ""
+            sub(h, "note", f"{group} tables: {t['source']} ({t['fidelity']} fidelity{low}{how}{count})")
+        valid = (prov.settings or {}).get("validity")
+        if valid:
+            sub(h, "note", "sampled (validated) range: " + ", ".join(f"{k} [{lo:g}, {hi:g}]"
+                                                                    for k, (lo, hi) in sorted(valid.items())))
     sub(
         h,
         "note",
