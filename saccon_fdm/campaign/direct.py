@@ -49,7 +49,7 @@ def row_summary(row: dict) -> dict:
 
 def direct_sample(source: AeroSource, conditions: AeroConditions, *, store: str | Path | None = None,
                   configuration: str = "sle", level: int = 0, callback=None, campaign: str = "direct",
-                  retry_unconverged: bool = False) -> dict:
+                  retry_unconverged: bool = False, initial_state=None, on_finish=None) -> dict:
     """Compute one sample (or return the stored one) and record it.
 
     Parameters
@@ -67,6 +67,9 @@ def direct_sample(source: AeroSource, conditions: AeroConditions, *, store: str 
         Iteration callback of a RANS case (progress).
     retry_unconverged : bool
         Compute again a stored sample that failed or did not converge (else it is returned).
+    initial_state, on_finish
+        Of a RANS case: its warm-start state file and the call with the finished solver
+        (:func:`saccon_fdm.rans.sample.run_sample`); not used when the sample is read back.
 
     Returns
     -------
@@ -80,7 +83,8 @@ def direct_sample(source: AeroSource, conditions: AeroConditions, *, store: str 
 
     is_rans = isinstance(source, RansSource)
     if store is None:
-        return {**row_summary(_compute(source, conditions, is_rans, callback)), "resumed": False}
+        return {**row_summary(_compute(source, conditions, is_rans, callback, initial_state, on_finish)),
+                "resumed": False}
     with SampleStore(store) as db:
         if is_rans and source.rans_settings.checkpoint_dir is None:
             source = source.with_checkpoints(checkpoint_dir(db.path))
@@ -94,7 +98,7 @@ def direct_sample(source: AeroSource, conditions: AeroConditions, *, store: str 
         if not db.claim([sid], run_id):
             return {**row_summary(_row(db, sid)), "resumed": True}
         try:
-            row = _compute(source, conditions, is_rans, callback)
+            row = _compute(source, conditions, is_rans, callback, initial_state, on_finish)
         except BaseException:
             db.release(run_id)
             raise
@@ -115,11 +119,12 @@ def _row(db: SampleStore, sid: int) -> dict:
     }
 
 
-def _compute(source, conditions, is_rans, callback) -> dict:
+def _compute(source, conditions, is_rans, callback, initial_state=None, on_finish=None) -> dict:
     t0 = time.perf_counter()
     if is_rans:
         o = source.run_one(float(conditions.mach[0]), math.degrees(conditions.alpha[0]),
-                           math.degrees(conditions.beta[0]), math.degrees(conditions.delta_ail[0]), callback=callback)
+                           math.degrees(conditions.beta[0]), math.degrees(conditions.delta_ail[0]), callback=callback,
+                           initial_state=initial_state, on_finish=on_finish)
         conv = {**o.convergence(), "wall_time_s": o.wall_time_s}
         values = dict(o.coefficients)
     else:

@@ -20,7 +20,7 @@ from saccon_fdm.sources.base import COEFFICIENTS, AeroConditions
 from saccon_fdm.store.records import SampleInput
 from saccon_fdm.store.sqlite_store import SampleStore
 
-__all__ = ["run_store_polar", "polar_rows", "import_polar_csv", "write_polar_csv", "source_for"]
+__all__ = ["run_store_polar", "polar_rows", "import_polar_csv", "write_polar_csv", "source_for", "state_dir"]
 
 log = logging.getLogger(__name__)
 
@@ -44,8 +44,13 @@ def _check(settings: PolarSettings) -> None:
                          f"{settings.beta_deg:g} and delta_ail {settings.delta_ail_deg:g} deg")
 
 
+def state_dir(store) -> Path:
+    """Folder of a store polar's final states (warm starts): ``<store>.states``."""
+    return Path(str(store) + ".states")
+
+
 def run_store_polar(settings: PolarSettings, alphas_deg, store, *, retry_unconverged: bool = False, on_row=None,
-                    iteration_callback=None) -> list[dict]:
+                    iteration_callback=None, fields=None, on_fields=None) -> list[dict]:
     """Run (or read back) every angle of a polar through the sample store.
 
     Parameters
@@ -60,27 +65,71 @@ def run_store_polar(settings: PolarSettings, alphas_deg, store, *, retry_unconve
         ``on_row(row, resumed)`` after each angle (``row`` in :data:`COLUMNS`).
     iteration_callback : callable, optional
         Iteration callback of each RANS case (progress).
+    fields : FieldsRequest, optional
+        Flow-field pictures of the requested angles, drawn from the finished solver, and
+        their restart files (``STEM_restart.npz`` in the fields directory); an angle read
+        back from the store is redrawn from its restart file when its pictures are missing.
+    on_fields : callable, optional
+        ``on_fields(alpha_deg, paths)`` after the pictures of an angle are written.
 
     Returns
     -------
     list of dict
         The rows of the requested angles, in order.
+
+    Notes
+    -----
+    With ``settings.warm_start`` each computed angle starts from the final state of the angle
+    before it when that one converged (its restart file in the fields directory, or in
+    :func:`state_dir`); the first angle of a rerun starts from the stored state of a resumed
+    converged neighbour in the same way.
     """
     from saccon_fdm.campaign.direct import direct_sample
+    from saccon_fdm.rans.polar import polar_stem, redraw_fields, restart_settings_toml
 
     _check(settings)
     source = source_for(settings)
     level = source.rans_settings.level_index
-    rows = []
+    keep = settings.warm_start or fields is not None
+    rows, previous = [], None
+
+    def state_path(a) -> Path:
+        d = Path(fields.directory) if fields is not None else state_dir(store)
+        return d / f"{polar_stem(settings, a)}_restart.npz"
+
     for a in alphas_deg:
+        drawn = {}
+
+        def finish(solver, a=a, drawn=drawn):
+            from cfd.io.restart import write_restart
+
+            if not keep:
+                return
+            p = state_path(a)
+            p.parent.mkdir(parents=True, exist_ok=True)
+            h = solver.history
+            write_restart(p, solver.sys, solver.W, restart_settings_toml(settings, a, getattr(solver, "case_settings",
+                                                                                                None)),
+                          h.iteration[-1] if h.iteration else 0, getattr(solver, "cfl", 0.0), h)
+            if fields is not None and fields.wants(a):
+                drawn.update(fields.draw(solver, Path(fields.directory), polar_stem(settings, a),
+                                         stations=fields.stations), restart=p)
+
         cond = AeroConditions.from_degrees(settings.mach, a, settings.beta_deg, settings.delta_ail_deg)
+        warm = previous if settings.warm_start and previous is not None and previous.exists() else None
         out = direct_sample(source, cond, store=store, configuration=settings.config, level=level,
-                            callback=iteration_callback, campaign="polar", retry_unconverged=retry_unconverged)
+                            callback=iteration_callback, campaign="polar", retry_unconverged=retry_unconverged,
+                            initial_state=warm, on_finish=finish)
         with SampleStore(store) as db:
             row = _as_polar_row(db.to_dataframe().set_index("id").loc[out["id"]], out["id"])
+        if out["resumed"] and fields is not None and fields.wants(a):
+            drawn.update(redraw_fields(settings, a, fields) or {})
+        previous = state_path(a) if keep and row["converged"] == "True" else None
         rows.append(row)
         if on_row is not None:
             on_row(row, out["resumed"])
+        if drawn and on_fields is not None:
+            on_fields(a, drawn)
     return rows
 
 

@@ -86,7 +86,7 @@ def fields_parser() -> argparse.ArgumentParser:
 def _polar(argv) -> int:
     from pathlib import Path
 
-    from saccon_fdm.rans.polar import FieldsRequest, PolarSettings, parse_alpha_list, run_polar
+    from saccon_fdm.rans.polar import FieldsRequest, PolarSettings, parse_alpha_list
 
     args = polar_parser().parse_args(argv)
     alphas = parse_alpha_list(args.alpha)
@@ -123,22 +123,6 @@ def _polar(argv) -> int:
     plot = None
     if args.plots:
         from saccon_fdm.plots.polar import plot_polar as plot
-    if fields is not None or args.warm_start:
-        # flow-field pictures and warm starts need the solver objects: the CSV-ledger polar
-        if args.out is None or args.store is not None:
-            raise ValueError("--fields / --warm-start run the polar with its CSV ledger: give --out CSV, not --store")
-        res = run_polar(settings, alphas, args.out, fields=fields, plot=plot, retry_unconverged=args.retry_unconverged,
-                        on_row=show, iteration_callback=bar)
-        print(f"wrote {res.csv_path} ({len(res.ran)} run, {len(res.resumed)} from the CSV)")
-        if res.plot_path:
-            print(f"wrote {res.plot_path}")
-        for a, paths in res.fields.items():
-            print(
-                f"alpha {a:g} deg: wrote "
-                + ", ".join(str(paths[k]) for k in ("cp", "vorticity", "restart") if paths.get(k))
-            )
-        return 0 if res.all_converged else 1
-
     from saccon_fdm.campaign.polar_store import import_polar_csv, polar_rows, run_store_polar, write_polar_csv
 
     store = Path(args.store) if args.store else Path(args.out).with_suffix(".sqlite")
@@ -153,8 +137,12 @@ def _polar(argv) -> int:
         if args.out:
             write_polar_csv(_group(polar_rows(store), row), args.out)
 
+    def show_fields(a, paths):
+        print(f"alpha {a:g} deg: wrote " + ", ".join(str(paths[k]) for k in ("cp", "vorticity", "restart")
+                                                     if paths.get(k)))
+
     rows = run_store_polar(settings, alphas, store, retry_unconverged=args.retry_unconverged, on_row=show_store,
-                           iteration_callback=bar)
+                           iteration_callback=bar, fields=fields, on_fields=show_fields)
     print(f"store {store}: {counts['run']} run, {counts['stored']} from the store")
     if args.out:
         print(f"wrote {args.out}")

@@ -56,7 +56,7 @@ log = logging.getLogger(__name__)
 
 __all__ = ["ALPHA_LIMITS_DEG", "COLUMNS", "KEY_COLUMNS", "CONFIGS", "SPANS", "PolarSettings", "FieldsRequest",
            "PolarResult", "parse_alpha_list", "default_solver_factory", "read_polar", "run_polar", "polar_stem",
-           "fields_from_restart", "restart_settings_toml"]
+           "fields_from_restart", "redraw_fields", "restart_settings_toml"]
 
 ALPHA_LIMITS_DEG = (-90.0, 90.0)
 """Open interval of angles of attack a polar accepts [deg]."""
@@ -615,6 +615,14 @@ def _draw(solver, settings, alpha_deg, fields: FieldsRequest) -> dict:
     return paths
 
 
+def redraw_fields(settings: PolarSettings, alpha_deg: float, fields: FieldsRequest, factory=None) -> dict | None:
+    """The pictures of an angle read back from a ledger: found in the fields directory, or
+    drawn from its restart file there (``{"cp", "vorticity", "restart"}`` paths), or None
+    (logged) when neither exists.
+    """
+    return _redraw(settings, alpha_deg, fields, factory)
+
+
 def _redraw(settings, alpha_deg, fields: FieldsRequest, factory) -> dict | None:
     """Draw a resumed angle from its restart file in the fields directory, if there is one
     and its pictures are missing.
@@ -626,7 +634,7 @@ def _redraw(settings, alpha_deg, fields: FieldsRequest, factory) -> dict | None:
     if all(p.exists() for p in have):
         return {"cp": have[0], "vorticity": have[1], "restart": rst if rst.exists() else None}
     if not rst.exists():
-        log.warning("alpha %g deg was resumed from the CSV and %s is absent: no flow-field pictures", alpha_deg, rst)
+        log.warning("alpha %g deg was read back and %s is absent: no flow-field pictures", alpha_deg, rst)
         return None
     paths = fields_from_restart(rst, d, fields.draw, stations=fields.stations, solver_factory=factory)
     paths["restart"] = rst

@@ -134,7 +134,7 @@ def _resume(solver, path: Path, toml: str):
 def run_sample(*, config: str = "sle", level: str = "coarse", model: str = "bsl", mach: float = 0.17,
                alpha_deg: float = 10.0, beta_deg: float = 0.0, delta_ail_deg: float = 0.0, reynolds: float = 1.6e6,
                control=None, checkpoint: str | Path | None = None, checkpoint_every: int = 25, threads: int = 1,
-               callback=None) -> RansOutcome:
+               callback=None, initial_state: str | Path | None = None, on_finish=None) -> RansOutcome:
     """Run one steady RANS case of the SACCON and return its outcome (see the module docstring).
 
     Parameters
@@ -154,6 +154,13 @@ def run_sample(*, config: str = "sle", level: str = "coarse", model: str = "bsl"
         ``Numerics.threads`` of the solver.
     callback : callable, optional
         ``callback(solver)`` after every iteration (progress); True stops the sample.
+    initial_state : path, optional
+        A :mod:`cfd.io.restart` file (of a neighbouring case: a warm start) whose state starts
+        the sample when no checkpoint of its own applies; ignored (logged) when its shapes
+        differ.  The CFL number starts afresh.
+    on_finish : callable, optional
+        ``on_finish(solver)`` after a run that did not diverge (the converged or last state:
+        flow-field pictures, the state of the next warm start).
 
     Returns
     -------
@@ -180,6 +187,8 @@ def run_sample(*, config: str = "sle", level: str = "coarse", model: str = "bsl"
             left = max(1, control.max_iterations - (done_before + 1))
             solver.ctl = dataclasses.replace(solver.ctl, max_iterations=left)
             log.info("RANS sample %s: continued from the checkpoint at iteration %d", path.name, done_before)
+    if done_before is None and initial_state is not None:
+        _warm(solver, Path(initial_state))
 
     def step(s):
         n = len(s.history.iteration)
@@ -203,9 +212,26 @@ def run_sample(*, config: str = "sle", level: str = "coarse", model: str = "bsl"
                           {k: float(f.get(k, math.nan)) for k in SPLIT_KEYS}, bool(result.converged),
                           str(result.reason), offset + int(result.iterations), _drop(solver),
                           time.perf_counter() - t0, span, done_before)
+        if on_finish is not None:
+            on_finish(solver)
     if path is not None and out.reason != "stopped by callback":
         path.unlink(missing_ok=True)
     return out
+
+
+def _warm(solver, path: Path) -> bool:
+    """Start ``solver`` from the state of the restart file ``path``; False (logged) if it does not fit."""
+    from cfd.io.restart import load_into, read_restart
+
+    solver.initialise()
+    try:
+        load_into(solver.sys, solver.W, read_restart(path))
+    except (OSError, ValueError, KeyError) as e:
+        log.warning("warm start from %s skipped: %s", path, e)
+        solver.initialise()
+        return False
+    log.info("RANS sample: warm start from %s", path.name)
+    return True
 
 
 def _drop(solver) -> float:

@@ -173,8 +173,11 @@ class RansSource(AeroSource):
             records.append({**outcome.convergence(), "wall_time_s": outcome.wall_time_s})
         return Coefficients.from_mapping(values), records
 
-    def run_one(self, mach: float, alpha_deg: float, beta_deg: float = 0.0, delta_ail_deg: float = 0.0, callback=None):
-        """One case; a :class:`saccon_fdm.rans.sample.RansOutcome`."""
+    def run_one(self, mach: float, alpha_deg: float, beta_deg: float = 0.0, delta_ail_deg: float = 0.0, callback=None,
+                initial_state=None, on_finish=None):
+        """One case; a :class:`saccon_fdm.rans.sample.RansOutcome` (``initial_state``, ``on_finish``:
+        see :func:`~saccon_fdm.rans.sample.run_sample`).
+        """
         from saccon_fdm.rans.case import saccon_control
         from saccon_fdm.rans.sample import checkpoint_name, run_sample
 
@@ -189,7 +192,7 @@ class RansSource(AeroSource):
         return run_sample(config=s.configuration, level=s.level, model=s.model, mach=mach, alpha_deg=alpha_deg,
                           beta_deg=beta_deg, delta_ail_deg=delta_ail_deg, reynolds=s.reynolds, control=control,
                           checkpoint=checkpoint, checkpoint_every=s.checkpoint_every, threads=s.threads,
-                          callback=callback)
+                          callback=callback, initial_state=initial_state, on_finish=on_finish)
 
 
 def make_rans_source(configuration: str = "sle", **options) -> RansSource:

@@ -14,7 +14,7 @@ import pytest
 
 from saccon_fdm.plots.fields import write_fields
 from saccon_fdm.rans import polar as P
-from saccon_fdm.rans.polar import FieldsRequest, PolarSettings, parse_alpha_list, read_polar, run_polar
+from saccon_fdm.rans.polar import FieldsRequest, PolarSettings, parse_alpha_list, polar_stem, read_polar, run_polar
 
 GRIDS = Path(__file__).resolve().parents[1] / "data" / "grids"
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -427,3 +427,47 @@ def test_polar_settings_hold_one_rans_case():
         PolarSettings(mach=0.9)
     with pytest.raises(TypeError, match="not both"):
         PolarSettings(s.case, model="bsl")
+
+
+def test_store_polar_warm_starts_and_draws_fields(tmp_path, monkeypatch):
+    """A store polar (the CLI's ledger) with warm start and flow-field pictures: each angle
+    after a converged one starts from that one's final state (its restart file), the pictures
+    of the requested angle are drawn from the finished solver, a rerun reads the angles back
+    from the store without computing them, continues the warm-start chain from the stored
+    state, and redraws missing pictures from the restart file.  The cases are real tiny-grid
+    solvers run for one iteration and declared converged (the machinery, not the physics).
+    """
+    from saccon_fdm.campaign.polar_store import run_store_polar
+    from saccon_fdm.rans import sample as S
+    from saccon_fdm.rans.case import saccon_control, saccon_solver
+
+    seen = []
+
+    def run_sample(*, alpha_deg, initial_state=None, on_finish=None, **kw):
+        seen.append((alpha_deg, None if initial_state is None else Path(initial_state).name))
+        solver = saccon_solver(level="tiny", alpha_deg=alpha_deg, mach=kw["mach"],
+                               control=saccon_control(max_iterations=1))
+        if initial_state is not None:
+            assert S._warm(solver, Path(initial_state))
+        solver.run()
+        on_finish(solver)
+        f = _forces(alpha_deg)
+        return S.RansOutcome({c: f[c] for c in ("CL", "CD", "CY", "Cl", "Cm", "Cn")},
+                             {"CL_p": f["CL"], "CL_v": 0.0, "CD_p": f["CD_p"], "CD_v": f["CD_v"]}, True,
+                             "residual drop", 1, 1e-9, 0.01, "half")
+
+    monkeypatch.setattr(S, "run_sample", run_sample)
+    settings = PolarSettings(level="tiny", warm_start=True, max_iterations=1)
+    fields = FieldsRequest(tmp_path / "fields", write_fields, alphas_deg=(8.0,), stations=(0.5,))
+    store = tmp_path / "p.sqlite"
+    drawn = {}
+    rows = run_store_polar(settings, [4.0, 8.0], store, fields=fields, on_fields=drawn.__setitem__)
+    stem4, stem8 = (polar_stem(settings, a) for a in (4.0, 8.0))
+    assert seen == [(4.0, None), (8.0, f"{stem4}_restart.npz")] and [r["converged"] for r in rows] == ["True"] * 2
+    assert list(drawn) == [8.0] and drawn[8.0]["cp"].exists() and drawn[8.0]["restart"].exists()
+    run_store_polar(settings, [4.0, 8.0, 12.0], store, fields=fields)
+    assert seen[2:] == [(12.0, f"{stem8}_restart.npz")]                # 4 and 8 read back, not computed
+    drawn[8.0]["cp"].unlink()
+    again = {}
+    run_store_polar(settings, [8.0], store, fields=fields, on_fields=again.__setitem__)
+    assert len(seen) == 3 and again[8.0]["cp"].exists()              # redrawn from the restart file
