@@ -81,6 +81,7 @@ def test_the_helper_imports_without_the_solver():
 
 def _classes():
     from saccon_fdm.aircraft.fullscale import ControlLimits, FullScaleAircraft
+    from saccon_fdm.campaign.executors import ExecutorSettings
     from saccon_fdm.campaign.runner import CampaignSettings
     from saccon_fdm.conventions.reference import ReferenceGeometry
     from saccon_fdm.geometry.parameters import (
@@ -91,6 +92,9 @@ def _classes():
     )
     from saccon_fdm.grids.settings import GridLevel, GridSettings
     from saccon_fdm.lowfi.settings import VLMSettings
+    from saccon_fdm.rans.case import RansSettings
+    from saccon_fdm.rans.source import RansSourceSettings
+    from saccon_fdm.surrogate.store_tables import StoreTableSettings
     from saccon_fdm.surrogate.adaptive import AdaptiveSettings
     from saccon_fdm.surrogate.kriging import KrigingSettings
     from saccon_fdm.tables.build import TableBreakpoints
@@ -118,6 +122,14 @@ def _classes():
         (TableBreakpoints, {}, "dynamic_mach", 1.0),
         (CampaignSettings, {}, "batch_size", 0),
         (CampaignSettings, {}, "max_in_flight", 0),
+        (ExecutorSettings, {}, "max_workers", 0),
+        (RansSettings, {}, "mach", 0.7),
+        (RansSettings, {}, "alpha_deg", 31.0),
+        (RansSettings, {}, "corner_radius", -0.01),
+        (RansSourceSettings, {}, "reynolds", 1e3),
+        (RansSourceSettings, {}, "max_iterations", 0),
+        (RansSourceSettings, {}, "threads", -1),
+        (StoreTableSettings, {}, "min_samples", 2),
     ]
 
 

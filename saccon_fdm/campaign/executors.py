@@ -16,6 +16,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Callable, Iterator
 
+from cfd.fields import check_fields, setting
 from saccon_fdm.campaign.lifeline import exit_with_parent
 
 __all__ = ["ExecutorSettings", "EXECUTORS", "open_executor"]
@@ -39,21 +40,21 @@ class ExecutorSettings:
         Dask scheduler address ``tcp://HOST:PORT``; required for, and implies, ``"dask"``.
     """
 
-    kind: str = "process"
-    max_workers: int = 2
+    kind: str = setting("process", choices=("process", "thread", "dask"), doc="where the batches run")
+    max_workers: int = setting(2, lo=1, integer=True, doc="local workers of process and thread")
     scheduler: str | None = None
 
     def __post_init__(self) -> None:
         if self.scheduler is not None:
             if not isinstance(self.scheduler, str) or not _ADDRESS.match(self.scheduler):
-                raise ValueError(f"ExecutorSettings.scheduler = {self.scheduler!r}: expected an address like 'tcp://HOST:PORT'")
+                raise ValueError(f"ExecutorSettings.scheduler = {self.scheduler!r}: expected an address like "
+                                 "'tcp://HOST:PORT'")
             object.__setattr__(self, "kind", "dask")
-        if self.kind not in EXECUTORS:
+        if self.kind not in EXECUTORS:                  # a registry look-up: KeyError, as every registry
             raise KeyError(f"ExecutorSettings.kind = {self.kind!r}: unknown; valid: {sorted(EXECUTORS)}")
         if self.kind == "dask" and self.scheduler is None:
             raise ValueError("ExecutorSettings: kind 'dask' needs a scheduler address 'tcp://HOST:PORT'")
-        if int(self.max_workers) != self.max_workers or self.max_workers < 1:
-            raise ValueError(f"ExecutorSettings.max_workers = {self.max_workers!r}: must be a positive integer")
+        check_fields(self, "ExecutorSettings")
 
 
 @contextmanager

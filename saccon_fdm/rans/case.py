@@ -33,7 +33,9 @@ from dataclasses import dataclass, fields
 
 from cfd import settings as cs
 from cfd.assembly import build_solver, build_system
+from cfd.fields import check_fields, setting
 from cfd.forces import Reference
+from cfd.numerics.reconstruction import LIMITERS
 from cfd.solver.steady import SteadyControl, SteadySolver
 from cfd.solver.system import BoundarySpec
 from cfd.turbulence import MODELS
@@ -96,37 +98,22 @@ class RansSettings:
         :func:`tip_corner_cells`); 0 turns it off.
     """
 
-    config: str = "sle"
+    config: str = setting("sle", choices=CONFIGS, doc="configuration")
     level: object = "coarse"
-    span: str = "half"
-    alpha_deg: float = 10.0
-    beta_deg: float = 0.0
-    mach: float = 0.17
-    reynolds: float = 1.6e6
-    model: str = "bsl"
-    delta_ail_deg: float = 0.0
-    limiter: str = "van_albada"
-    corner_radius: float = 0.02
+    span: str = setting("half", choices=SPANS, doc="half or full span")
+    alpha_deg: float = setting(10.0, lo=_RANGES["alpha_deg"][0], hi=_RANGES["alpha_deg"][1], doc="[deg]")
+    beta_deg: float = setting(0.0, lo=_RANGES["beta_deg"][0], hi=_RANGES["beta_deg"][1], doc="[deg]")
+    mach: float = setting(0.17, lo=_RANGES["mach"][0], hi=_RANGES["mach"][1], doc="free-stream Mach number")
+    reynolds: float = setting(1.6e6, lo=_RANGES["reynolds"][0], hi=_RANGES["reynolds"][1], doc="on c_ref")
+    model: str = setting("bsl", choices=tuple(sorted(MODELS)), doc="turbulence model")
+    delta_ail_deg: float = setting(0.0, lo=_RANGES["delta_ail_deg"][0], hi=_RANGES["delta_ail_deg"][1], doc="[deg]")
+    limiter: str = setting("van_albada", choices=tuple(sorted(LIMITERS)), doc="MUSCL limiter of the mean flow")
+    corner_radius: float = setting(0.02, lo=0.0, hi=0.2, doc="first-order radius round the tip corners [m], 0 off")
 
     def __post_init__(self):
-        if self.config not in CONFIGS:
-            raise ValueError(f"config = {self.config!r}: must be one of {list(CONFIGS)}")
         if not isinstance(self.level, GridLevel) and str(self.level).lower() not in LEVELS:
             raise ValueError(f"level = {self.level!r}: must be one of {sorted(LEVELS)} or a GridLevel")
-        if self.span not in SPANS:
-            raise ValueError(f"span = {self.span!r}: must be one of {list(SPANS)}")
-        if self.model not in MODELS:
-            raise ValueError(f"model = {self.model!r}: must be one of {sorted(MODELS)}")
-        from cfd.numerics.reconstruction import LIMITERS
-        if self.limiter not in LIMITERS:
-            raise ValueError(f"limiter = {self.limiter!r}: must be one of {sorted(LIMITERS)}")
-        r = self.corner_radius
-        if isinstance(r, bool) or not isinstance(r, (int, float)) or not math.isfinite(r) or not 0.0 <= r <= 0.2:
-            raise ValueError(f"corner_radius = {r!r}: must be a number of metres in [0, 0.2] (0 = off)")
-        for name, (lo, hi) in _RANGES.items():
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or not lo <= v <= hi:
-                raise ValueError(f"{name} = {v!r}: must be a finite number in [{lo:g}, {hi:g}]")
+        check_fields(self, "RansSettings")
         if self.span == "half":
             for name in ("beta_deg", "delta_ail_deg"):
                 if getattr(self, name) != 0.0:

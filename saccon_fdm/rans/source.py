@@ -27,6 +27,9 @@ from pathlib import Path
 
 import numpy as np
 
+from cfd.fields import check_fields, setting
+from cfd.turbulence import MODELS
+from saccon_fdm.geometry.parameters import LEADING_EDGES
 from saccon_fdm.sources.base import COEFFICIENTS, AeroConditions, AeroSource, Coefficients
 
 __all__ = ["RansSourceSettings", "RansSource", "TUNNEL_REYNOLDS", "LEVEL_INDEX", "make_rans_source"]
@@ -67,39 +70,19 @@ class RansSourceSettings:
         Solver threads per case (``Numerics.threads``).
     """
 
-    configuration: str = "sle"
-    level: str = "coarse"
-    model: str = "bsl"
-    reynolds: float = TUNNEL_REYNOLDS
-    max_iterations: int = 400
-    residual_drop: float = 1e-5
-    force_tolerance: float = 1e-4
+    configuration: str = setting("sle", choices=LEADING_EDGES, doc="configuration")
+    level: str = setting("coarse", choices=tuple(LEVEL_INDEX), doc="grid level")
+    model: str = setting("bsl", choices=tuple(sorted(MODELS)), doc="turbulence model")
+    reynolds: float = setting(TUNNEL_REYNOLDS, lo=1e4, hi=1e9, doc="Reynolds number on c_ref")
+    max_iterations: int = setting(400, lo=1, integer=True, doc="iteration limit of each case")
+    residual_drop: float = setting(1e-5, lo=0.0, hi=1.0, doc="residual-drop stopping criterion")
+    force_tolerance: float = setting(1e-4, lo=0.0, hi=1.0, doc="force stopping criterion")
     checkpoint_dir: str | None = None
-    checkpoint_every: int = 25
-    threads: int = 1
+    checkpoint_every: int = setting(25, lo=1, integer=True, doc="iterations between checkpoints")
+    threads: int = setting(1, lo=0, integer=True, doc="solver threads per case")
 
     def __post_init__(self) -> None:
-        from cfd.turbulence import MODELS
-        from saccon_fdm.geometry.parameters import LEADING_EDGES as CONFIGURATIONS
-        from saccon_fdm.grids.settings import LEVELS
-
-        if self.configuration not in CONFIGURATIONS:
-            raise ValueError(
-                f"RansSourceSettings.configuration = {self.configuration!r}: allowed {list(CONFIGURATIONS)}"
-            )
-        if self.level not in LEVELS or self.level not in LEVEL_INDEX:
-            raise ValueError(f"RansSourceSettings.level = {self.level!r}: allowed {sorted(LEVEL_INDEX)}")
-        if self.model not in MODELS:
-            raise ValueError(f"RansSourceSettings.model = {self.model!r}: allowed {sorted(MODELS)}")
-        for name, lo, hi in (("reynolds", 1e4, 1e9), ("residual_drop", 0.0, 1.0), ("force_tolerance", 0.0, 1.0)):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or not lo <= v <= hi:
-                raise ValueError(f"RansSourceSettings.{name} = {v!r}: must be a number in [{lo:g}, {hi:g}]")
-        for name in ("max_iterations", "checkpoint_every", "threads"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < (0 if name == "threads" else 1):
-                raise ValueError(f"RansSourceSettings.{name} = {v!r}: must be an integer >= "
-                                 f"{0 if name == 'threads' else 1}")
+        check_fields(self, "RansSourceSettings")
 
     @property
     def level_index(self) -> int:
