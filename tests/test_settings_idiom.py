@@ -94,9 +94,9 @@ def _classes():
     from saccon_fdm.lowfi.settings import VLMSettings
     from saccon_fdm.rans.case import RansSettings
     from saccon_fdm.rans.source import RansSourceSettings
-    from saccon_fdm.surrogate.store_tables import StoreTableSettings
     from saccon_fdm.surrogate.adaptive import AdaptiveSettings
     from saccon_fdm.surrogate.kriging import KrigingSettings
+    from saccon_fdm.surrogate.store_tables import StoreTableSettings
     from saccon_fdm.tables.build import TableBreakpoints
 
     level = {"name": "t", "n_chord": 8, "n_wake": 8, "n_normal": 8, "n_span": 8, "n_tip_span": 4, "n_tip_thickness": 4,

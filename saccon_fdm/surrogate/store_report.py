@@ -44,7 +44,7 @@ def store_report_markdown(report: dict) -> str:
     st = report["store"]
     lines = ["# Table set from a sample store", "",
              f"High fidelity `{report['high_source']}` (level {report['high_level']}), low fidelity "
-             f"`{report['low_source']}`, configuration {report['configuration']}; store `{Path(st['path']).name}` "
+             f"`{report['low_source']}`, configuration {report['configuration']}; store `{st['file']}` "
              f"with {st['n_high_rows']} high-fidelity rows ({', '.join(f'{k} {v}' for k, v in st['counts'].items())}).",
              "", f"Dynamic derivatives: `{report['dynamic_derivatives']['source']}` "
              f"({report['dynamic_derivatives']['fidelity']} fidelity).", "",

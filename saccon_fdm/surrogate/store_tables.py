@@ -290,7 +290,7 @@ def build_store_tables(store: SampleStore | str | Path, settings: StoreTableSett
         for name, fit in fits.items():                       # rows of a space left to the low fidelity
             if fit.method == "low":
                 frame.loc[(frame.space == name) & (frame.role == "fit"), "role"] = "unused"
-        store_info = {"path": str(db.path), "counts": db.counts(source=s.high_source),
+        store_info = {"file": db.path.name, "counts": db.counts(source=s.high_source),   # no machine path
                       "n_high_rows": int(len(db.to_dataframe(source=s.high_source)))}
     finally:
         if own:
