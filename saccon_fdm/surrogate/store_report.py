@@ -62,7 +62,8 @@ def store_report_markdown(report: dict) -> str:
                       for k, label in _MODELS]
             lines.append("")
         for x in e["excluded"]:
-            lines.append(f"- not fitted: id {x['id']} ({x['campaign']}): {x['status']}, {x['reason']}")
+            why = f", {x['reason']}" if x["reason"] else ""
+            lines.append(f"- not fitted: id {x['id']} ({x['campaign']}): {x['status']}{why}")
         lines.append("")
     return "\n".join(lines)
 

@@ -97,6 +97,11 @@ def test_polar_store_gives_corrected_low_fidelity_and_names_it(tmp_path):
                                 "low_fidelity_source": "vlm", "n_samples": 5}
     assert prov["aileron"]["source"] == "vlm" and prov["aileron"]["fidelity"] == "low"
     assert prov["dynamic"]["source"] == "vlm"
+    from saccon_fdm.plots.rans_tables import plot_store_tables
+
+    files = plot_store_tables(res.tables, res.samples, tmp_path / "plots", low=ref)
+    assert [f.name for f in files] == ["rans_longitudinal.png", "rans_lateral.png", "rans_aileron.png"]
+    assert all(f.stat().st_size > 10_000 for f in files)
 
 
 def test_samples_over_the_control_box_give_multifidelity_kriging(tmp_path):
