@@ -159,7 +159,8 @@ def _query(args) -> int:
     prov = out["provenance"]
     lines = [f"tables {prov['set']['source']} ({prov['set']['fidelity']} fidelity), configuration "
              f"{prov['set']['configuration']}"]
-    lines += [f"  {g}: {t['source']} ({t['fidelity']})" for g, t in prov["tables"].items()]
+    lines += [f"  {g}: {t['source']} ({t['fidelity']}" + (f", {t['method']}" if t.get("method") not in (None, "low")
+                                                         else "") + ")" for g, t in prov["tables"].items()]
     if out["inside"]:
         lines.insert(0, "  ".join(f"{c} {out[c]: .5f}" for c in ("CL", "CD", "CY", "Cl", "Cm", "Cn")))
     else:

@@ -65,3 +65,18 @@ def test_rans_aircraft_trims_in_our_model_and_in_jsbsim():
     assert jsb.converged
     assert jsb.speed_mps == pytest.approx(ours.speed_mps, abs=0.01)
     assert jsb.alpha_deg == pytest.approx(ours.alpha_deg, abs=0.02)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["pull-up", "immelmann"])
+def test_manoeuvres_plan_on_the_rans_tables_and_pass_the_jsbsim_check(name):
+    """The manoeuvre library on the committed RANS tables (slow, about 1-3 min each): the plan
+    solves (optimal or feasible) and passes its JSBSim check with the check's default
+    tolerances (saccon_fdm.manoeuvres.check).
+    """
+    from saccon_fdm.manoeuvres import check_plan, plan
+
+    result = plan(name, read_tables(TABLES))
+    assert result.status in ("optimal", "feasible"), result.summary()
+    chk = check_plan(result)
+    assert chk.passed, chk.failures
