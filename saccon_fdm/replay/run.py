@@ -1,0 +1,323 @@
+"""Replay a planned manoeuvre through the time-accurate RANS solver.
+
+One replay (thesis App. B): read and check the plan (:func:`saccon_fdm.replay.plan_input.read_plan`),
+choose the span (half only for a plan checked symmetric), map it to the model
+(:class:`saccon_fdm.replay.scale.ModelScale`), build the grid motion
+(:func:`saccon_fdm.replay.kinematics.replay_motion`, ``full`` or ``thesis``) and the aileron
+deformation, choose the time step (at most ``max_attitude_step_deg`` per step), compute the
+converged steady solution on the grid posed at the initial state (written to
+``DIR/steady_restart.npz``; a rerun reads it) and advance by BDF2 dual time stepping
+(:class:`cfd.solver.dual_time.DualTimeSolver`), checkpointed every ``checkpoint_every`` steps
+in ``DIR/replay.npz``: a killed replay rerun with the same command continues from its last
+checkpoint and gives the same history as an uninterrupted one (every physical step is a
+deterministic function of the two previous states).
+
+Outputs in ``DIR``: ``history.csv`` (the solver's records: inner iterations, coefficients in
+the axes of the CFD frame, pose), ``replay.csv`` (:data:`REPLAY_COLUMNS`: full-scale time,
+the relative wind and rates of each step, and the six coefficients in the wind axes of the
+instantaneous relative wind, moments about the CG, normalised by the instantaneous dynamic
+pressure, as the tables give them), ``snapshots.npz`` (wall Cp and the flow state at the
+requested instants) and ``replay.json`` (summary and provenance).
+"""
+from __future__ import annotations
+
+import json
+import logging
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from saccon_fdm.replay.kinematics import KINEMATICS, relative_wind, replay_motion, time_step
+from saccon_fdm.replay.plan_input import read_plan, symmetry
+from saccon_fdm.replay.scale import ModelScale
+
+__all__ = ["ReplaySettings", "REPLAY_COLUMNS", "run_replay", "replay_rows", "build_replay"]
+
+log = logging.getLogger(__name__)
+
+REPLAY_COLUMNS = ("step", "tau", "t_s", "V_ratio", "alpha_deg", "beta_deg", "p_hat", "q_hat", "r_hat",
+                  "delta_ail_deg", "CL", "CD", "CY", "Cl", "Cm", "Cn", "inner_iterations", "inner_converged")
+"""Columns of ``replay.csv`` (coefficients about the CG in the instantaneous wind axes)."""
+
+
+@dataclass(frozen=True)
+class ReplaySettings:
+    """One replay (validated on construction; times are full-scale seconds).
+
+    Parameters
+    ----------
+    name : str
+        Manoeuvre of the plan.
+    level : str
+        Grid level (``tiny`` for tests, ``coarse``, ...).
+    kinematics : {"full", "thesis"}
+    span : {"auto", "half", "full"}
+        ``auto``: half for a symmetric plan, else full; ``half`` is refused for a plan that is not.
+    start_s, end_s : float
+        Replayed interval of the plan [s] (end_s 0: the plan's end).
+    max_attitude_step_deg : float
+        Largest attitude change per physical step (thesis: 1 deg).
+    min_steps : int
+        At least this many steps over the interval.
+    inner_iterations, inner_residual_drop, inner_force_tolerance, inner_cfl
+        Inner (pseudo-time) iteration of each step (:class:`cfd.solver.dual_time.UnsteadyControl`).
+    steady_iterations : int
+        Cap of the steady start.
+    checkpoint_every : int
+        Steps between checkpoints.
+    reynolds : float
+        Reynolds number on the model c_ref (the tables').
+    model : str
+        Turbulence model.
+    freeze_at_s : float or None
+        Freeze the state at this plan time and continue ``settle_s`` seconds (the freeze run).
+    settle_s : float
+        Time after the freeze [s].
+    snapshots_s : tuple of float
+        Plan times whose wall Cp and flow state are kept.
+    """
+
+    name: str = "pull-up"
+    level: str = "coarse"
+    kinematics: str = "full"
+    span: str = "auto"
+    start_s: float = 0.0
+    end_s: float = 0.0
+    max_attitude_step_deg: float = 1.0
+    min_steps: int = 1
+    inner_iterations: int = 10
+    inner_residual_drop: float = 1e-3
+    inner_force_tolerance: float = 1e-5
+    inner_cfl: float = 1000.0
+    steady_iterations: int = 400
+    checkpoint_every: int = 5
+    reynolds: float = 1.6e6
+    model: str = "bsl"
+    freeze_at_s: float | None = None
+    settle_s: float = 1.0
+    snapshots_s: tuple = field(default_factory=tuple)
+
+    def __post_init__(self):
+        if self.kinematics not in KINEMATICS:
+            raise ValueError(f"kinematics = {self.kinematics!r}: allowed values are {list(KINEMATICS)}")
+        if self.span not in ("auto", "half", "full"):
+            raise ValueError(f"span = {self.span!r}: allowed values are ['auto', 'full', 'half']")
+        for name, lo in (("start_s", 0.0), ("end_s", 0.0), ("settle_s", 0.0)):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < lo:
+                raise ValueError(f"{name} = {v!r}: must be a number >= {lo}")
+        if self.end_s and self.end_s <= self.start_s:
+            raise ValueError(f"end_s = {self.end_s!r}: must be > start_s = {self.start_s!r} (or 0: the plan's end)")
+        for name in ("max_attitude_step_deg", "inner_residual_drop", "inner_cfl", "reynolds"):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0:
+                raise ValueError(f"{name} = {v!r}: must be a number > 0")
+        for name, lo in (("min_steps", 1), ("inner_iterations", 1), ("steady_iterations", 0),
+                         ("checkpoint_every", 1)):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or v < lo:
+                raise ValueError(f"{name} = {v!r}: must be an integer >= {lo}")
+        if self.freeze_at_s is not None and not self.freeze_at_s >= self.start_s:
+            raise ValueError(f"freeze_at_s = {self.freeze_at_s!r}: must be >= start_s = {self.start_s!r}")
+
+
+@dataclass
+class Replay:
+    """A replay set up and ready to run (:func:`build_replay`); nothing solved yet."""
+
+    settings: ReplaySettings
+    plan: object
+    span: str
+    symmetry: dict
+    scale: ModelScale
+    motion: object
+    delta_ail: object           # callable: CFD time -> aileron [rad]
+    interval: tuple
+    dt: float
+    steps: int
+    max_rate: float
+    steady: object = None       # SacconSteadySolver (after build_solver)
+    solver: object = None       # DualTimeSolver
+
+    def plan_time(self, tau):
+        """Plan time [s] of a CFD time (clamped to the plan)."""
+        return min(self.interval[0] + self.scale.full_time(tau), self.plan_end)
+
+    @property
+    def plan_end(self) -> float:
+        """Last plan time [s]."""
+        return float(self.plan.time[-1])
+
+
+def build_replay(settings: ReplaySettings, plan_dir, tables=None) -> Replay:
+    """Check the plan and set up the motion, scale and time step (no CFD object built)."""
+    from saccon_fdm.replay.motion import Frozen
+
+    s = settings
+    rp = read_plan(plan_dir, s.name, tables)
+    sym = symmetry(rp)
+    span = ("half" if sym["symmetric"] else "full") if s.span == "auto" else s.span
+    if span == "half" and not sym["symmetric"]:
+        bad = {k: v for k, v in sym.items() if k != "symmetric"}
+        raise ValueError(f"span = 'half': plan {rp.name!r} is not symmetric (largest lateral values {bad}); "
+                         "use span 'full' or 'auto'")
+    end = s.end_s or float(rp.time[-1])
+    if not rp.time[0] - 1e-9 <= s.start_s < end <= rp.time[-1] + 1e-9:
+        raise ValueError(f"start_s, end_s = {s.start_s}, {end}: must lie within the plan [{rp.time[0]}, {rp.time[-1]}] s")
+    freeze = s.freeze_at_s
+    if freeze is not None and not s.start_s <= freeze <= end:
+        raise ValueError(f"freeze_at_s = {freeze!r}: must lie within [start_s, end_s] = [{s.start_s}, {end}]")
+    sp = rp.spline()
+    scale = ModelScale(float(sp.value("V", s.start_s)), float(-sp.value("z", s.start_s)), s.reynolds)
+    motion = replay_motion(rp, scale, s.kinematics, span == "half", (s.start_s, end))
+    duration = scale.cfd_time(end - s.start_s)
+    stop_s = end if freeze is None else freeze
+    dt, steps, wmax = time_step(motion, scale.cfd_time(stop_s - s.start_s) or duration, s.max_attitude_step_deg,
+                                min_steps=s.min_steps)
+    if freeze is not None:
+        if scale.cfd_time(freeze - s.start_s) == 0:
+            dt, steps = duration / s.min_steps, 0
+        motion = Frozen(motion, scale.cfd_time(freeze - s.start_s))
+        steps += int(math.ceil(scale.cfd_time(s.settle_s) / dt - 1e-9))
+    half = span == "half"
+    start = s.start_s
+    t_ail = (lambda tau: 0.0) if half else \
+        (lambda tau: float(sp.value("delta_ail", min(start + scale.full_time(min(tau, motion.t1)), stop_s))))
+    return Replay(s, rp, span, sym, scale, motion, t_ail, (s.start_s, end), dt, steps, wmax)
+
+
+def replay_rows(replay: Replay, records) -> list:
+    """Rows of :data:`REPLAY_COLUMNS` from the solver's step records (module docstring)."""
+    from saccon_fdm.conventions.axes import body_forces_to_wind
+    from saccon_fdm.rans.case import B_REF, C_REF
+
+    rows = []
+    half = replay.span == "half"
+    for r in records:
+        p = replay.motion.pose(float(r["time"]))
+        v, a, b = relative_wind(p)
+        pr, qr, rr = p.body_rates
+        k = 1.0 / (v * v)                                   # free-stream -> instantaneous dynamic pressure
+        cl, cd, cy = body_forces_to_wind(r["CX"], r["CY_b"], r["CZ"], a, b)
+        row = {"step": int(r["step"]), "tau": float(r["time"]), "t_s": replay.plan_time(float(r["time"])),
+               "V_ratio": v, "alpha_deg": math.degrees(a), "beta_deg": math.degrees(b),
+               "p_hat": pr * B_REF / (2 * v), "q_hat": qr * C_REF / (2 * v), "r_hat": rr * B_REF / (2 * v),
+               "delta_ail_deg": math.degrees(replay.delta_ail(float(r["time"]))),
+               "CL": cl * k, "CD": cd * k, "CY": 0.0 if half else cy * k, "Cl": 0.0 if half else r["Cl"] * k,
+               "Cm": r["Cm"] * k, "Cn": 0.0 if half else r["Cn"] * k,
+               "inner_iterations": int(r["inner_iterations"]), "inner_converged": bool(r["inner_converged"])}
+        rows.append(row)
+    return rows
+
+
+def build_solver(replay: Replay):
+    """The steady SACCON solver (free stream along +x) and the dual-time solver on the moving grid."""
+    from cfd.forces import Reference
+    from cfd.motion.grid import MovingGrid
+    from cfd.solver.dual_time import DualTimeSolver, UnsteadyControl
+    from saccon_fdm.rans.case import saccon_control, saccon_solver
+    from saccon_fdm.replay.deflection import AileronDeformation
+
+    s = replay.settings
+    config = replay.plan.tables.configuration
+    steady = saccon_solver(config, s.level, replay.span, 0.0, 0.0, replay.scale.mach, s.reynolds, s.model,
+                           control=saccon_control(max_iterations=s.steady_iterations))
+    ref = Reference(steady.ref.area, steady.ref.length, steady.ref.span, tuple(replay.motion.pivot))
+    ail = np.array([replay.delta_ail(t) for t in np.linspace(0.0, replay.dt * replay.steps, 50)])
+    deform = None if replay.span == "half" or not np.any(ail != 0.0) else \
+        AileronDeformation(steady.grid, replay.delta_ail)
+    ctl = UnsteadyControl(dt=replay.dt, steps=replay.steps, inner_iterations=s.inner_iterations,
+                          inner_residual_drop=s.inner_residual_drop, inner_force_tolerance=s.inner_force_tolerance,
+                          inner_cfl=s.inner_cfl)
+    inner = saccon_control(local_cfl=False, freeze_limiter_after=0)
+    solver = DualTimeSolver(steady.sys, ctl, ref, 0.0, 0.0, MovingGrid(steady.grid.grid, replay.motion, deform),
+                            inner)
+    replay.steady, replay.solver = steady, solver
+    return steady, solver
+
+
+def _steady_start(replay: Replay, out: Path, prov: str):
+    """The steady solution on the grid posed at CFD time 0 (read from ``steady_restart.npz`` when present)."""
+    from cfd.io import restart as rst
+
+    steady, solver = replay.steady, replay.solver
+    system = steady.sys
+    solver.place_grid(0.0)
+    steady.volume = system.to_vector([m.volume[None] for m in system.metrics])[:, 0]
+    sr = out / "steady_restart.npz"
+    if sr.exists():
+        W = system.new_state()
+        rst.load_into(system, W, rst.read_restart(sr))
+        return W, None
+    res = steady.run()
+    rst.write_restart(sr, system, steady.W, prov, steady.history.iteration[-1] if steady.history.iteration else 0,
+                      steady.cfl, steady.history)
+    return steady.W, res
+
+
+def _snapshot_due(replay: Replay, rec, dt) -> list:
+    t = float(rec["time"])
+    return [ts for ts in replay.settings.snapshots_s
+            if abs(replay.scale.cfd_time(ts - replay.interval[0]) - t) <= 0.5 * dt + 1e-12]
+
+
+def run_replay(settings: ReplaySettings, plan_dir, out_dir, tables=None, callback=None) -> dict:
+    """Run (or continue) a replay; returns the summary (also ``replay.json``).
+
+    Parameters
+    ----------
+    callback : callable, optional
+        ``callback(solver, record)`` after each step; True stops the run (after its checkpoint).
+    """
+    from cfd.io.checkpoint import resume
+    from cfd.unsteady.history import write_history
+    from saccon_fdm.provenance import code_version
+    from saccon_fdm.replay.snapshots import write_snapshot
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    replay = build_replay(settings, plan_dir, tables)
+    build_solver(replay)
+    solver = replay.solver
+    info = {"replay": {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(settings).items()},
+            "plan": replay.plan.path, "span": replay.span, "scale": replay.scale.as_dict(), "dt": replay.dt,
+            "steps": replay.steps, "max_rate_per_step_deg": math.degrees(replay.max_rate * replay.dt),
+            "code_version": code_version()}
+    prov = json.dumps(info)
+    ck = out / "replay.npz"
+    steady_res = None
+    if ck.exists():
+        resume(solver, ck)
+    else:
+        W, steady_res = _steady_start(replay, out, prov)
+        replay.steady.sys.frozen_limiter = None          # the limiter follows the flow in time
+        solver.initialise(W)
+
+    def step_done(sol, rec):
+        for ts in _snapshot_due(replay, rec, replay.dt):
+            write_snapshot(out / "snapshots.npz", f"replay_t{ts:g}", sol.sys, sol.W, replay, float(rec["time"]))
+        return callback is not None and callback(sol, rec)
+
+    try:
+        solver.run(callback=step_done, checkpoint=ck, checkpoint_every=settings.checkpoint_every, provenance=prov)
+    finally:
+        if solver.records:
+            write_history(out / "history.csv", solver.records, prov)
+            rows = replay_rows(replay, solver.records)
+            write_history(out / "replay.csv", [{k: r[k] for k in REPLAY_COLUMNS} for r in rows], prov)
+    it = np.array([r["inner_iterations"] for r in solver.records]) if solver.records else np.zeros(1)
+    wall = np.array([r["wall_time"] for r in solver.records]) if solver.records else np.zeros(1)
+    summary = {**info, "name": replay.plan.name, "steps_done": int(solver.step), "complete": solver.step >= replay.steps,
+               "mean_inner_iterations": float(it.mean()), "mean_step_wall_s": float(wall.mean()),
+               "inner_converged_fraction": float(np.mean([r["inner_converged"] for r in solver.records]))
+               if solver.records else 0.0,
+               "symmetry": replay.symmetry, "cells": int(solver.sys.ncells),
+               "steady_start": None if steady_res is None else {"converged": bool(steady_res.converged),
+                                                                "iterations": int(steady_res.iterations)},
+               "wall_time_s": time.perf_counter() - t0}
+    (out / "replay.json").write_text(json.dumps(summary, indent=1, default=float))
+    return summary
