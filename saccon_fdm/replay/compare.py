@@ -91,7 +91,8 @@ def evaluate(t_replay, replay: dict, t_table, table: dict, cm_reference: float, 
     if tr.size == 0:
         raise ValueError("replay history is empty")
     if tr.min() < tt.min() - 1e-9 or tr.max() > tt.max() + 1e-9:
-        raise ValueError(f"table history [{tt.min()}, {tt.max()}] s does not cover the replay [{tr.min()}, {tr.max()}] s")
+        raise ValueError(f"table history [{tt.min()}, {tt.max()}] s does not cover the replay "
+                         f"[{tr.min()}, {tr.max()}] s")
     sel = np.ones(tr.size, bool) if window is None else (tr >= window[0]) & (tr <= window[1])
     if not sel.any():
         raise ValueError(f"window = {window!r}: no replay step inside it")

@@ -136,7 +136,8 @@ def replay_motion(rp: ReplayPlan, scale: ModelScale, kinematics: str = "full", s
     lam = scale.length_ratio
     if kinematics == "full":
         F0 = earth_from_body(v["phi"][0], v["theta"][0], v["psi"][0]) @ body_from_wind(v["alpha"][0], v["beta"][0])
-        rot = np.array([P @ F0.T @ earth_from_body(ph, th, ps) @ P for ph, th, ps in zip(v["phi"], v["theta"], v["psi"])])
+        rot = np.array([P @ F0.T @ earth_from_body(ph, th, ps) @ P
+                        for ph, th, ps in zip(v["phi"], v["theta"], v["psi"])])
         x = np.stack([v["x"], v["y"], v["z"]], axis=1) - np.array([v["x"][0], v["y"][0], v["z"][0]])
         pos = lam * (x @ (P @ F0.T).T) + tau[:, None] * np.array([1.0, 0.0, 0.0])
     else:

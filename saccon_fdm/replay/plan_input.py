@@ -135,7 +135,8 @@ def check_envelope(path, spline: PlanSpline, tables, samples: int = 400) -> None
     t = np.linspace(spline.t0, spline.t1, samples)
     mach = spline.value("V", t) / speed_of_sound(-spline.value("z", t))
     values = {"mach": mach, "alpha_deg": np.degrees(spline.value("alpha", t)),
-              "beta_deg": np.degrees(spline.value("beta", t)), "delta_ail_deg": np.degrees(spline.value("delta_ail", t))}
+              "beta_deg": np.degrees(spline.value("beta", t)),
+              "delta_ail_deg": np.degrees(spline.value("delta_ail", t))}
     for key, v in values.items():
         lo, hi = env[key]
         i = int(np.argmax(np.maximum(lo - v, v - hi)))
@@ -163,7 +164,8 @@ def read_plan(directory, name: str | None = None, tables=None) -> ReplayPlan:
 
     root = Path(directory)
     if not root.exists():
-        raise ValueError(f"plan = {str(directory)!r}: no such directory; write one with 'saccon-fdm plan NAME --out DIR'")
+        raise ValueError(f"plan = {str(directory)!r}: no such directory; write one with "
+                         "'saccon-fdm plan NAME --out DIR'")
     path = plan_file(root, name)
     plan = load_plan(path, tables, name)
     record = json.loads(path.read_text())

@@ -166,7 +166,8 @@ def build_replay(settings: ReplaySettings, plan_dir, tables=None) -> Replay:
                          "use span 'full' or 'auto'")
     end = s.end_s or float(rp.time[-1])
     if not rp.time[0] - 1e-9 <= s.start_s < end <= rp.time[-1] + 1e-9:
-        raise ValueError(f"start_s, end_s = {s.start_s}, {end}: must lie within the plan [{rp.time[0]}, {rp.time[-1]}] s")
+        raise ValueError(f"start_s, end_s = {s.start_s}, {end}: must lie within the plan "
+                         f"[{rp.time[0]}, {rp.time[-1]}] s")
     freeze = s.freeze_at_s
     if freeze is not None and not s.start_s <= freeze <= end:
         raise ValueError(f"freeze_at_s = {freeze!r}: must lie within [start_s, end_s] = [{s.start_s}, {end}]")
@@ -311,7 +312,8 @@ def run_replay(settings: ReplaySettings, plan_dir, out_dir, tables=None, callbac
             write_history(out / "replay.csv", [{k: r[k] for k in REPLAY_COLUMNS} for r in rows], prov)
     it = np.array([r["inner_iterations"] for r in solver.records]) if solver.records else np.zeros(1)
     wall = np.array([r["wall_time"] for r in solver.records]) if solver.records else np.zeros(1)
-    summary = {**info, "name": replay.plan.name, "steps_done": int(solver.step), "complete": solver.step >= replay.steps,
+    summary = {**info, "name": replay.plan.name, "steps_done": int(solver.step),
+               "complete": solver.step >= replay.steps,
                "mean_inner_iterations": float(it.mean()), "mean_step_wall_s": float(wall.mean()),
                "inner_converged_fraction": float(np.mean([r["inner_converged"] for r in solver.records]))
                if solver.records else 0.0,

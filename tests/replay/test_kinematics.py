@@ -62,7 +62,8 @@ def test_attitude_table_rates_are_the_derivative_of_the_pose():
 def test_full_kinematics_of_a_loop_through_vertical():
     """A loop to theta 124 deg: the relative wind at the CG gives the plan's alpha (1e-4 rad) and
     V / V0 = 1 (1e-5); the body pitch rate is the plan's q mapped to the model (0.1 %); no roll
-    or yaw (1e-9).  Reference: the analytic loop (tests/replay/_synthetic.py)."""
+    or yaw (1e-9).  Reference: the analytic loop (tests/replay/_synthetic.py).
+    """
     rp = loop_plan(duration=12.0)
     s = ModelScale(80.0)
     m = replay_motion(rp, s, "full")
@@ -79,7 +80,8 @@ def test_full_kinematics_of_a_loop_through_vertical():
 def test_thesis_kinematics_keeps_alpha_and_speed_but_drops_the_path_rate():
     """Thesis Eq. B.1-B.4: alpha of the relative wind = plan alpha (1e-9), V / V0 from the x
     translation = plan V / V0 (1e-6) with a speed change, and the pitch rate is alpha-dot (0 here)
-    instead of q: the missing rate of the thesis kinematics."""
+    instead of q: the missing rate of the thesis kinematics.
+    """
     rp = loop_plan(duration=6.0, dv=0.02)
     s = ModelScale(80.0)
     m = replay_motion(rp, s, "thesis")
@@ -93,7 +95,8 @@ def test_thesis_kinematics_keeps_alpha_and_speed_but_drops_the_path_rate():
 
 def test_full_kinematics_of_a_turn_has_roll_pitch_and_yaw_rates():
     """A level turn banked 30 deg: body rates p, q, r of the plan mapped to the model (0.5 %) and the
-    relative wind's alpha and beta equal to the plan's (2e-4 rad)."""
+    relative wind's alpha and beta equal to the plan's (2e-4 rad).
+    """
     rp = turn_plan()
     s = ModelScale(80.0)
     m = replay_motion(rp, s, "full")
@@ -108,7 +111,8 @@ def test_full_kinematics_of_a_turn_has_roll_pitch_and_yaw_rates():
 
 def test_time_step_keeps_the_attitude_change_per_step_below_one_degree():
     """Thesis Sec. 5.4 rule: the largest attitude change over any step <= 1 deg (+1e-9), and one step
-    fewer would exceed it (the rule is tight to the rounding)."""
+    fewer would exceed it (the rule is tight to the rounding).
+    """
     rp = loop_plan(duration=8.0, q_deg_s=10.0)
     s = ModelScale(80.0)
     m = replay_motion(rp, s, "full")
