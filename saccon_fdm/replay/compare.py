@@ -186,7 +186,9 @@ def freeze_split(t, c, t_freeze: float, static: float, dynamic: float, steady: f
     -------
     dict
         ``fusion`` (steady - static), ``topology`` (settled - steady), ``transient``
-        (replay at the freeze - settled), ``decay_time_s`` and ``dynamic`` (dynamic - static).
+        (replay at the freeze - settled), ``decay_time_s``, ``dynamic`` (dynamic - static),
+        ``drift`` (change over the settled window) and ``settled_flow`` (drift below 5 % of the
+        transient, or below 1e-6 without one).
     """
     t, c = np.asarray(t, float), np.asarray(c, float)
     after = t >= t_freeze - 1e-9
@@ -195,6 +197,9 @@ def freeze_split(t, c, t_freeze: float, static: float, dynamic: float, steady: f
     ta, ca = t[after], c[after]
     last = ta >= ta[-1] - settled_window
     settled = float(ca[last].mean())
-    return {"fusion": steady - static, "topology": settled - steady, "transient": float(ca[0]) - settled,
+    drift = float(abs(ca[-1] - ca[last][0]))
+    transient = float(ca[0]) - settled
+    return {"drift": drift, "settled_flow": bool(drift <= max(0.05 * abs(transient), 1e-6)),
+            "fusion": steady - static, "topology": settled - steady, "transient": transient,
             "decay_time_s": _decay_time(ta, ca, settled), "dynamic": dynamic - static, "settled": settled,
             "at_freeze": float(ca[0])}

@@ -1,0 +1,107 @@
+"""``saccon-fdm replay NAME [--plan DIR] [--level coarse] [--kinematics full|thesis] --out DIR [--json]``.
+
+Replays a planned manoeuvre through the time-accurate RANS solver
+(:func:`saccon_fdm.replay.run.run_replay`; planning it first into ``OUT/plan`` when no
+``--plan`` is given), then writes the comparison with the tables
+(:func:`saccon_fdm.replay.report.write_comparison`) and, unless ``--no-plots``, the history and
+hysteresis figures.  A rerun with the same OUT continues from the checkpoint.  Prints one line per
+physical step and, last, the summary (one JSON object with ``--json``).  Exit status 0 complete,
+1 stopped before the end, 2 bad input, 3 diverged.
+"""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from saccon_fdm.cli.common import emit, load_tables
+
+__all__ = ["add_parser"]
+
+
+def add_parser(sub) -> None:
+    """Register the ``replay`` command on the sub-parser collection ``sub``."""
+    p = sub.add_parser("replay", help="replay a planned manoeuvre by time-accurate RANS and compare with the tables")
+    p.add_argument("name", help="manoeuvre name (see 'saccon-fdm plan --list')")
+    p.add_argument("--plan", default=None, help="plan folder written by 'saccon-fdm plan NAME --out DIR' "
+                                                "(default: plan it into OUT/plan)")
+    p.add_argument("--tables", default=None, help="table directory of the plan (default: embedded)")
+    p.add_argument("--out", required=True, help="replay folder (checkpoint, histories, comparison)")
+    p.add_argument("--level", default="coarse", help="grid level (tiny, coarse, medium, fine)")
+    p.add_argument("--kinematics", default="full", help="full (6-DoF rigid motion) or thesis (App. B)")
+    p.add_argument("--span", default="auto", help="auto (half for a symmetric plan), half or full")
+    p.add_argument("--start", type=float, default=0.0, help="first plan time replayed [s]")
+    p.add_argument("--end", type=float, default=0.0, help="last plan time replayed [s] (0: the plan's end)")
+    p.add_argument("--max-attitude-step", type=float, default=1.0, help="largest attitude change per step [deg]")
+    p.add_argument("--min-steps", type=int, default=1, help="at least this many physical steps")
+    p.add_argument("--inner-iterations", type=int, default=10, help="inner iterations per step (cap)")
+    p.add_argument("--steady-iterations", type=int, default=400, help="cap of the steady start")
+    p.add_argument("--checkpoint-every", type=int, default=5, help="steps between checkpoints")
+    p.add_argument("--reynolds", type=float, default=1.6e6, help="Reynolds number on c_ref (the tables')")
+    p.add_argument("--freeze-at", type=float, default=None, help="freeze the state at this plan time [s]")
+    p.add_argument("--settle", type=float, default=1.0, help="time replayed after the freeze [s]")
+    p.add_argument("--snapshot", type=float, action="append", default=[], help="plan time whose wall Cp is kept")
+    p.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(func=_replay)
+
+
+def _plan_dir(args, tables) -> Path:
+    if args.plan:
+        return Path(args.plan)
+    from saccon_fdm.manoeuvres import LIBRARY, plan, write_outputs
+
+    if args.name not in LIBRARY:
+        raise ValueError(f"name = {args.name!r}: not in the library; known: {list(LIBRARY)}")
+    d = Path(args.out) / "plan"
+    if not list(d.glob("*_plan.json")):
+        result = plan(args.name, tables)
+        if not result.solution.success:
+            raise ValueError(f"name = {args.name!r}: the plan ended {result.solution.status}; nothing to replay")
+        write_outputs(result, d, draw=None, jsbsim=False)
+    return d
+
+
+def _replay(args) -> int:
+    from cfd.solver.steady import DivergenceError
+    from saccon_fdm.replay.report import read_comparison, write_comparison
+    from saccon_fdm.replay.run import ReplaySettings, build_replay, run_replay
+
+    tables = load_tables(args.tables)
+    s = ReplaySettings(name=args.name, level=args.level, kinematics=args.kinematics, span=args.span,
+                       start_s=args.start, end_s=args.end, max_attitude_step_deg=args.max_attitude_step,
+                       min_steps=args.min_steps, inner_iterations=args.inner_iterations,
+                       steady_iterations=args.steady_iterations, checkpoint_every=args.checkpoint_every,
+                       reynolds=args.reynolds, freeze_at_s=args.freeze_at, settle_s=args.settle,
+                       snapshots_s=tuple(args.snapshot))
+    plan_dir = _plan_dir(args, tables)
+
+    def show(solver, rec):
+        if not args.json:
+            print(f"step {rec['step']:5d} t {rec['time']:.4f} inner {rec['inner_iterations']:3d} drop "
+                  f"{rec['inner_drop']:.1e} CX {rec['CX']: .5f} CZ {rec['CZ']: .5f} Cm {rec['Cm']: .5f} "
+                  f"({rec['wall_time']:.1f} s)", flush=True)
+        return False
+    try:
+        summary = run_replay(s, plan_dir, args.out, tables, show)
+    except DivergenceError as e:
+        print(f"diverged: {e}; the checkpoint in {args.out} keeps the last good step", file=sys.stderr)
+        return 3
+    rp = build_replay(s, plan_dir, tables).plan
+    rec = write_comparison(args.out, rp)
+    summary["comparison"] = {k: rec[k] for k in ("static", "dynamic", "cm_reference", "thesis")}
+    if not args.no_plots:
+        from saccon_fdm.replay.plots import plot_histories, plot_hysteresis
+
+        cmp = read_comparison(args.out)
+        title = f"{args.name}: {args.kinematics} kinematics, {args.level} grid, {summary['span']} span"
+        summary["figures"] = [str(plot_histories(cmp, Path(args.out) / "histories.png", rec, title)),
+                              str(plot_hysteresis(cmp, Path(args.out) / "hysteresis.png", rec, title))]
+    st = rec["static"]
+    text = (f"{args.name}: {summary['steps_done']} / {summary['steps']} steps (dt {summary['dt']:.4g}, "
+            f"{summary['mean_inner_iterations']:.1f} inner iterations, {summary['mean_step_wall_s']:.1f} s per step)\n"
+            f"  Table 6.2 row (static tables): dCL {st['CL'][0]:.4f} ({st['CL'][1]:.1f} %), "
+            f"dCD {st['CD'][0]:.4f} ({st['CD'][1]:.1f} %), dCm {st['Cm'][0]:.4f} "
+            f"({st['Cm'][1]:.1f} %): {st['rating']}\n"
+            f"  outputs in {args.out}")
+    emit(summary, args.json, text)
+    return 0 if summary["complete"] else 1
