@@ -81,13 +81,13 @@ def _replay(args) -> int:
                   f"{rec['inner_drop']:.1e} CX {rec['CX']: .5f} CZ {rec['CZ']: .5f} Cm {rec['Cm']: .5f} "
                   f"({rec['wall_time']:.1f} s)", flush=True)
         return False
+    replay = build_replay(s, plan_dir, tables)
     try:
-        summary = run_replay(s, plan_dir, args.out, tables, show)
+        summary = run_replay(s, plan_dir, args.out, tables, show, replay)
     except DivergenceError as e:
         print(f"diverged: {e}; the checkpoint in {args.out} keeps the last good step", file=sys.stderr)
         return 3
-    rp = build_replay(s, plan_dir, tables).plan
-    rec = write_comparison(args.out, rp)
+    rec = write_comparison(args.out, replay.plan)
     summary["comparison"] = {k: rec[k] for k in ("static", "dynamic", "cm_reference", "thesis")}
     if not args.no_plots:
         from saccon_fdm.replay.plots import plot_histories, plot_hysteresis

@@ -161,23 +161,31 @@ def read_plan(directory, name: str | None = None, tables=None) -> ReplayPlan:
     from pathlib import Path
 
     from saccon_fdm.manoeuvres.stored import load_plan, plan_file
+    from saccon_fdm.optimal import LGLGrid
+    from saccon_fdm.tables.io import load_tables
 
     root = Path(directory)
     if not root.exists():
         raise ValueError(f"plan = {str(directory)!r}: no such directory; write one with "
                          "'saccon-fdm plan NAME --out DIR'")
     path = plan_file(root, name)
-    plan = load_plan(path, tables, name)
     record = json.loads(path.read_text())
+    sol = record.get("solution")
+    if sol is None:
+        raise ValueError(f"plan = {str(path)!r}: no 'solution' block; plan it again")
+    if tuple(sol["state_names"]) != STATES:
+        raise ValueError(f"plan = {str(path)!r}: states {sol['state_names']}, expected {list(STATES)}")
+    tables = tables if tables is not None else load_tables(None)
+    if record.get("tables") not in (None, tables.provenance.label):
+        raise ValueError(f"plan = {str(path)!r} was planned on tables {record['tables']!r}; "
+                         f"the tables given are {tables.provenance.label!r}")
+    # the envelope on the stored nodes first (cheap), then the rebuilt problem
+    grid = LGLGrid(tuple(sol["breakpoints"]), tuple(sol["nodes_per_segment"]))
+    time, states = _distinct(grid.times(sol["t0"], sol["tf"]), np.asarray(sol["states"], float))
+    check_envelope(str(path), PlanSpline(time, states), tables)
+    plan = load_plan(path, tables, name)
     _check_aircraft(str(path), record, plan)
-    sol = plan.solution
-    if sol.states.shape[1] != len(STATES) or tuple(sol.state_names)[:3] != ("x", "y", "z"):
-        raise ValueError(f"plan = {str(path)!r}: states {sol.state_names}, expected {STATES}")
-    time, states = _distinct(np.asarray(sol.time, float), np.asarray(sol.states, float))
-    rp = ReplayPlan(plan.spec.name, time, states, float(plan.problem.aircraft.cg_x_model), plan, str(path))
-    check_envelope(str(path), rp.spline(), plan.problem.tables)
-    return rp
-
+    return ReplayPlan(plan.spec.name, time, states, float(plan.problem.aircraft.cg_x_model), plan, str(path))
 
 def symmetry(rp: ReplayPlan, samples: int = 400) -> dict:
     """The plan's largest lateral excursions (keys of :data:`SYMMETRY_TOLERANCES`) and ``symmetric``."""

@@ -265,13 +265,23 @@ def _snapshot_due(replay: Replay, rec, dt) -> list:
             if abs(replay.scale.cfd_time(ts - replay.interval[0]) - t) <= 0.5 * dt + 1e-12]
 
 
-def run_replay(settings: ReplaySettings, plan_dir, out_dir, tables=None, callback=None) -> dict:
+def run_replay(settings: ReplaySettings, plan_dir, out_dir, tables=None, callback=None,
+               replay: Replay | None = None) -> dict:
     """Run (or continue) a replay; returns the summary (also ``replay.json``).
 
     Parameters
     ----------
+    settings : ReplaySettings
+    plan_dir : str or Path
+        The plan's folder.
+    out_dir : str or Path
+        The replay's folder (a rerun continues from its checkpoint).
+    tables : AeroTableModel, optional
+        The tables of the plan (default: the embedded set).
     callback : callable, optional
         ``callback(solver, record)`` after each step; True stops the run (after its checkpoint).
+    replay : Replay, optional
+        The set-up of :func:`build_replay` for these settings and plan (built when None).
     """
     from cfd.io.checkpoint import resume
     from cfd.unsteady.history import write_history
@@ -281,7 +291,7 @@ def run_replay(settings: ReplaySettings, plan_dir, out_dir, tables=None, callbac
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
-    replay = build_replay(settings, plan_dir, tables)
+    replay = replay if replay is not None else build_replay(settings, plan_dir, tables)
     build_solver(replay)
     solver = replay.solver
     info = {"replay": {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(settings).items()},
