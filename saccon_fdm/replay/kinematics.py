@@ -10,7 +10,10 @@ initial state (``R_nb(0) C_wb(0)^T``, ``C_wb = Ry(alpha) Rz(-beta)`` body <- win
 attitude of the grid is ``R(t) = P F0^T R_nb(t) P`` (``R_nb`` body -> north-east-down from
 the planned Euler angles, ``P = diag(-1, 1, -1)`` the flight axes in the CFD frame) and the
 pivot displacement ``d(tau) = lam P F0^T (x_ned(t) - x_ned(0)) + tau e_x``: the path through
-still air seen from a frame that drifts with the free stream.  The body rates p, q, r, the
+still air seen from a frame that drifts with the free stream.  The path ``x_ned`` is the
+integral of the planned velocity ``R_nb C_wb^T (V, 0, 0)`` (from V, alpha, beta and the
+attitude), so the relative wind of the grid is the plan's to the spline's accuracy; the
+planned positions are the same integral to the plan's discretisation error.  The body rates p, q, r, the
 flight-path curvature and the speed changes all come out of the motion; the angles of the
 relative wind at the CG, ``(u, v, w) = P R^T (d_dot - e_x)`` in body axes, are the plan's alpha
 and beta to the spline's accuracy (tested).
@@ -23,9 +26,9 @@ spline's exact integral).  Its rotation rates are alpha-dot and -beta-dot, not t
 the pitch rate of the flight path and the roll and yaw rates are missing, which is what
 comparing the two shows.
 
-Both are :class:`cfd.motion.attitude.AttitudeTable` motions through the node times (the
-spline of the plan, :class:`saccon_fdm.replay.plan_input.PlanSpline`, evaluated at the nodes
-and splined again by the motion: attitudes as quaternions, so loops pass theta = 90 deg).
+Both are :class:`cfd.motion.attitude.AttitudeTable` motions through the spline of the plan
+(:class:`saccon_fdm.replay.plan_input.PlanSpline`) sampled at its nodes and 8 points between
+each two (splined again by the motion: attitudes as quaternions, so loops pass theta = 90 deg).
 On a plan replayed on the half span (:func:`saccon_fdm.replay.plan_input.symmetry`) the
 lateral states are set to zero so the grid moves exactly in its symmetry plane.
 
@@ -94,13 +97,15 @@ class _Symmetric(PlanSpline):
         return self._base.integral(name, t)
 
 
-def _nodes(rp: ReplayPlan, t0, t1, extra=2):
-    """Node times in [t0, t1] plus the interval ends; ``extra`` points inserted in long gaps."""
+def _nodes(rp: ReplayPlan, t0, t1, per_interval=8):
+    """Table times in [t0, t1]: the plan's nodes inside it, the interval ends, and ``per_interval``
+    points in every gap between them (samples of the plan's spline, so the motion's own spline
+    reproduces it between the nodes however short the interval).
+    """
     t = rp.time[(rp.time > t0 + 1e-9) & (rp.time < t1 - 1e-9)]
     t = np.unique(np.concatenate([[t0], t, [t1]]))
-    if t.size < 4:
-        t = np.linspace(t0, t1, 4 + extra)
-    return t
+    fill = [np.linspace(a, b, per_interval + 1, endpoint=False)[1:] for a, b in zip(t[:-1], t[1:])]
+    return np.unique(np.concatenate([t, *fill]))
 
 
 def replay_motion(rp: ReplayPlan, scale: ModelScale, kinematics: str = "full", symmetric: bool = False,
@@ -123,6 +128,8 @@ def replay_motion(rp: ReplayPlan, scale: ModelScale, kinematics: str = "full", s
     AttitudeTable
         Times in CFD units from the start of ``interval``; pivot at the CG.
     """
+    from scipy.interpolate import CubicSpline
+
     if kinematics not in KINEMATICS:
         raise ValueError(f"kinematics = {kinematics!r}: allowed values are {list(KINEMATICS)}")
     sp = rp.spline()
@@ -138,8 +145,11 @@ def replay_motion(rp: ReplayPlan, scale: ModelScale, kinematics: str = "full", s
         F0 = earth_from_body(v["phi"][0], v["theta"][0], v["psi"][0]) @ body_from_wind(v["alpha"][0], v["beta"][0])
         rot = np.array([P @ F0.T @ earth_from_body(ph, th, ps) @ P
                         for ph, th, ps in zip(v["phi"], v["theta"], v["psi"])])
-        x = np.stack([v["x"], v["y"], v["z"]], axis=1) - np.array([v["x"][0], v["y"][0], v["z"][0]])
-        pos = lam * (x @ (P @ F0.T).T) + tau[:, None] * np.array([1.0, 0.0, 0.0])
+        # the path: the integral of the velocity of the planned V, alpha, beta and attitude
+        vel = np.array([earth_from_body(ph, th, ps) @ body_from_wind(al, be)[:, 0] * vv for ph, th, ps, al, be, vv
+                        in zip(v["phi"], v["theta"], v["psi"], v["alpha"], v["beta"], v["V"])])
+        x = CubicSpline(t, vel, axis=0).antiderivative()(t)
+        pos = lam * ((x - x[0]) @ (P @ F0.T).T) + tau[:, None] * np.array([1.0, 0.0, 0.0])
     else:
         rot = np.array([attitude_matrix(-be, al, 0.0) for al, be in zip(v["alpha"], v["beta"])])
         s = sp.integral("V", t) - sp.integral("V", a)      # integral of V from the interval's start [m]

@@ -1,0 +1,91 @@
+"""The replay pipeline end to end on the ``tiny`` SACCON grid: the first second of the pull-up.
+
+Tiny grid (1664 half-span cells: the topology of the real grids, none of their resolution), a
+steady start of 6 iterations and 4 physical steps of 2 inner iterations: a test of the
+machinery (motion, steady start on the posed grid, checkpoints, outputs, comparison), not of
+the aerodynamics.  References and tolerances:
+
+- resumption (issue: "a resumed replay gives the same history as an uninterrupted one"): a run
+  stopped after step 2 and rerun reproduces every coefficient of every step of the
+  uninterrupted run to 1e-12 (each step is a deterministic function of the two previous
+  states; the checkpoint carries both);
+- the replay's relative wind follows the plan: alpha within 1e-3 deg and V / V0 within 1e-5 of
+  the plan's spline at each step (the kinematics of :mod:`saccon_fdm.replay.kinematics`);
+- the comparison files exist with one row per step and a rating of the thesis's three.
+"""
+from __future__ import annotations
+
+import json
+import math
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cfd.unsteady.history import read_history
+from saccon_fdm.replay.run import ReplaySettings, build_replay, run_replay
+
+PLAN = Path(__file__).resolve().parents[1] / "data" / "replay" / "pull_up"
+SETTINGS = ReplaySettings(level="tiny", end_s=1.0, min_steps=4, inner_iterations=2, steady_iterations=6,
+                          checkpoint_every=1, snapshots_s=(0.5,))
+
+
+@pytest.fixture(scope="module")
+def replay():
+    return build_replay(SETTINGS, PLAN)
+
+
+@pytest.fixture(scope="module")
+def uninterrupted(replay, tmp_path_factory):
+    out = tmp_path_factory.mktemp("replay_a")
+    summary = run_replay(SETTINGS, PLAN, out, replay=replay)
+    return out, summary
+
+
+def test_replay_follows_the_plan_and_writes_its_outputs(replay, uninterrupted):
+    out, summary = uninterrupted
+    assert summary["complete"] and summary["steps_done"] == 4 and summary["span"] == "half"
+    assert summary["max_rate_per_step_deg"] <= 1.0
+    h = read_history(out / "replay.csv")
+    sp = replay.plan.spline()
+    assert np.abs(h["alpha_deg"] - np.degrees(sp.value("alpha", h["t_s"]))).max() < 1e-3
+    assert np.abs(h["V_ratio"] - sp.value("V", h["t_s"]) / 80.0).max() < 1e-5
+    assert h["t_s"][-1] == pytest.approx(1.0, abs=1e-12)
+    assert np.all(h["CY"] == 0.0) and np.all(np.isfinite(h["CL"]))
+    from saccon_fdm.replay.snapshots import read_snapshots
+    snap = read_snapshots(out / "snapshots.npz")["replay_t0.5"]
+    assert snap["cp"].shape == snap["upper"].shape and snap["t_s"] == pytest.approx(0.5, abs=1e-12)
+    assert len(snap["W"]) == len(replay.steady.sys.cell_shapes)
+
+
+def test_comparison_and_figures(replay, uninterrupted):
+    from saccon_fdm.replay.plots import plot_histories, plot_hysteresis
+    from saccon_fdm.replay.report import read_comparison, write_comparison
+
+    out, _ = uninterrupted
+    rec = write_comparison(out, replay.plan)
+    assert rec["static"]["rating"] in ("Good", "Adequate", "Poor") and rec["thesis"]["rating"] == "Good"
+    assert rec["cm_reference"] > 0 and rec["steps"] == 4
+    cmp = read_comparison(out)
+    assert cmp["t_s"].shape == (4,) and np.allclose(cmp["CL_replay"], read_history(out / "replay.csv")["CL"])
+    # the static tables at the start: trimmed flight, so Cm about the CG is 0 to the trim's accuracy
+    assert abs(cmp["Cm_static"][0]) < 5e-3
+    assert json.loads((out / "comparison.json").read_text())["manoeuvre"] == "pull-up"
+    assert plot_histories(cmp, out / "h.png", rec).stat().st_size > 0
+    assert plot_hysteresis(cmp, out / "y.png", rec).stat().st_size > 0
+
+
+def test_a_stopped_replay_resumes_to_the_same_history(replay, uninterrupted, tmp_path):
+    out_a, _ = uninterrupted
+    out = tmp_path / "replay_b"
+    out.mkdir()
+    shutil.copy(out_a / "steady_restart.npz", out / "steady_restart.npz")      # the same steady start
+    first = run_replay(SETTINGS, PLAN, out, replay=replay, callback=lambda s, r: r["step"] == 2)
+    assert first["steps_done"] == 2 and not first["complete"]
+    second = run_replay(SETTINGS, PLAN, out, replay=replay)
+    assert second["complete"] and second["steps_done"] == 4
+    a, b = read_history(out_a / "history.csv"), read_history(out / "history.csv")
+    for k in ("CL", "CD", "Cm", "CX", "CZ", "theta_deg", "x", "z"):
+        assert np.abs(a[k] - b[k]).max() <= 1e-12, k
+    assert math.isclose(a["time"][-1], b["time"][-1], rel_tol=0, abs_tol=1e-14)
