@@ -1,4 +1,4 @@
-"""``saccon-fdm bench tables|jsbsim|rans|unsteady``: benchmarks that print figures (not timed tests)."""
+"""``saccon-fdm bench tables|jsbsim|rans|unsteady|replay``: benchmarks that print figures (not timed tests)."""
 
 from __future__ import annotations
 
@@ -13,9 +13,11 @@ __all__ = ["add_parser"]
 def add_parser(sub) -> None:
     """Register the ``bench`` command on the sub-parser collection ``sub``."""
     p = sub.add_parser("bench", help="print performance figures")
-    p.add_argument("what", choices=["tables", "jsbsim", "rans", "unsteady"],
+    p.add_argument("what", choices=["tables", "jsbsim", "rans", "unsteady", "replay"],
                    help="tables: the low-fidelity table set; jsbsim: real-time factor; rans: one SACCON RANS case; "
-                        "unsteady: cost per physical step of a SACCON pitch oscillation")
+                        "unsteady: cost per physical step of a SACCON pitch oscillation; replay: cost per step "
+                        "of a manoeuvre replay")
+    p.add_argument("--plan", default=None, help="replay: plan folder (default: the committed pull-up plan)")
     p.add_argument("--steps", type=int, default=3, help="unsteady: physical steps")
     p.add_argument("--config", default="sle")
     p.add_argument("--seconds", type=float, default=300.0, help="simulated time for the jsbsim benchmark [s]")
@@ -31,6 +33,17 @@ def add_parser(sub) -> None:
 
 
 def _bench(args) -> int:
+    if args.what == "replay":
+        from saccon_fdm.bench.replay import format_bench as fmt_replay
+        from saccon_fdm.bench.replay import run_bench as run_replay
+        from saccon_fdm.cli.common import repo_root
+
+        if args.steps < 1:
+            raise SystemExit(f"saccon-fdm bench: --steps = {args.steps}: must be >= 1")
+        plan = args.plan or repo_root() / "replays" / "pull-up" / "plan"
+        info = run_replay(plan, level=args.level, steps=args.steps, steady_iterations=min(args.max_iterations, 30))
+        emit(info, args.json, fmt_replay(info))
+        return 0
     if args.what == "unsteady":
         from saccon_fdm.bench.unsteady import format_bench as fmt_unsteady
         from saccon_fdm.bench.unsteady import run_bench as run_unsteady

@@ -152,12 +152,16 @@ class Replay:
         return float(self.plan.time[-1])
 
 
-def build_replay(settings: ReplaySettings, plan_dir, tables=None) -> Replay:
-    """Check the plan and set up the motion, scale and time step (no CFD object built)."""
+def build_replay(settings: ReplaySettings, plan_dir, tables=None, plan=None) -> Replay:
+    """Check the plan and set up the motion, scale and time step (no CFD object built).
+
+    ``plan``: a :class:`~saccon_fdm.replay.plan_input.ReplayPlan` read before from ``plan_dir``
+    (reused instead of reading it again).
+    """
     from saccon_fdm.replay.motion import Frozen
 
     s = settings
-    rp = read_plan(plan_dir, s.name, tables)
+    rp = plan if plan is not None else read_plan(plan_dir, s.name, tables)
     sym = symmetry(rp)
     span = ("half" if sym["symmetric"] else "full") if s.span == "auto" else s.span
     if span == "half" and not sym["symmetric"]:

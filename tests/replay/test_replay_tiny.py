@@ -89,3 +89,29 @@ def test_a_stopped_replay_resumes_to_the_same_history(replay, uninterrupted, tmp
     for k in ("CL", "CD", "Cm", "CX", "CZ", "theta_deg", "x", "z"):
         assert np.abs(a[k] - b[k]).max() <= 1e-12, k
     assert math.isclose(a["time"][-1], b["time"][-1], rel_tol=0, abs_tol=1e-14)
+
+
+def test_freeze_run_holds_the_state_after_the_freeze(replay, uninterrupted, tmp_path):
+    """Thesis Fig. 6.13 set-up: frozen at 0.5 s, 0.5 s more; after the freeze the attitude and the
+    relative wind are those of the freeze instant (1e-12), before it the replay's (1e-12)."""
+    from saccon_fdm.replay.compare import freeze_split
+
+    out_a, _ = uninterrupted
+    s = ReplaySettings(level="tiny", end_s=1.0, min_steps=2, inner_iterations=2, steady_iterations=6,
+                       freeze_at_s=0.5, settle_s=0.5)
+    shutil.copy(out_a / "steady_restart.npz", tmp_path / "steady_restart.npz")
+    summary = run_replay(s, PLAN, tmp_path, replay=build_replay(s, PLAN, plan=replay.plan))
+    assert summary["complete"] and summary["steps"] == 4
+    h = read_history(tmp_path / "replay.csv")
+    raw = read_history(tmp_path / "history.csv")
+    after = h["t_s"] > 0.5 + 1e-9
+    assert after.sum() == 2 and h["t_s"][-1] == pytest.approx(1.0, abs=1e-12)
+    i0 = int(np.argmin(np.abs(h["t_s"] - 0.5)))
+    for k in ("alpha_deg", "V_ratio"):
+        assert np.abs(h[k][after] - h[k][i0]).max() < 1e-12, k
+    assert np.abs(raw["theta_deg"][after] - raw["theta_deg"][i0]).max() < 1e-12
+    assert np.all(h["q_hat"][after] == 0.0) and h["q_hat"][i0] > 0
+    sp = replay.plan.spline()
+    assert abs(h["alpha_deg"][0] - math.degrees(sp.value("alpha", h["t_s"][0]))) < 1e-3
+    split = freeze_split(h["t_s"], h["CL"], 0.5, static=0.1, dynamic=0.1, steady=0.1, settled_window=0.25)
+    assert np.isfinite(split["transient"]) and np.isfinite(split["settled"])

@@ -1,0 +1,44 @@
+"""``saccon-fdm replay``: bad input exits 2 naming the field; a tiny replay writes every output (slow)."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from saccon_fdm.cli.main import main
+
+PLAN = Path(__file__).resolve().parents[1] / "data" / "replay" / "pull_up"
+
+
+@pytest.mark.parametrize("extra, message", [
+    (["--kinematics", "quaternion"], "kinematics = 'quaternion'"),
+    (["--span", "quarter"], "span = 'quarter'"),
+    (["--start", "5", "--end", "2"], "end_s = 2.0"),
+    (["--max-attitude-step", "0"], "max_attitude_step_deg = 0.0"),
+])
+def test_bad_settings_exit_2(tmp_path, capsys, extra, message):
+    rc = main(["replay", "pull-up", "--plan", str(PLAN), "--out", str(tmp_path), "--level", "tiny", *extra])
+    assert rc == 2
+    assert message in capsys.readouterr().err
+
+
+def test_missing_plan_exits_2(tmp_path, capsys):
+    rc = main(["replay", "pull-up", "--plan", str(tmp_path / "none"), "--out", str(tmp_path), "--level", "tiny"])
+    assert rc == 2 and "no such directory" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_tiny_replay_command_writes_the_outputs(tmp_path, capsys):
+    """Half a second of the pull-up on the tiny grid through the command line, then a rerun that
+    finds the replay complete (resumes with no step left) and rewrites the comparison."""
+    args = ["replay", "pull-up", "--plan", str(PLAN), "--out", str(tmp_path), "--level", "tiny", "--end", "0.5",
+            "--min-steps", "2", "--inner-iterations", "2", "--steady-iterations", "5", "--json"]
+    assert main(args) == 0
+    out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert out["steps_done"] == 2 and out["comparison"]["static"]["rating"] in ("Good", "Adequate", "Poor")
+    for f in ("replay.csv", "history.csv", "comparison.csv", "comparison.json", "histories.png", "hysteresis.png",
+              "replay.npz", "steady_restart.npz", "replay.json"):
+        assert (tmp_path / f).exists(), f
+    assert main(args) == 0
+    assert json.loads(capsys.readouterr().out.strip().splitlines()[-1])["steps_done"] == 2
