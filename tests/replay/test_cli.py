@@ -31,7 +31,8 @@ def test_missing_plan_exits_2(tmp_path, capsys):
 @pytest.mark.slow
 def test_tiny_replay_command_writes_the_outputs(tmp_path, capsys):
     """Half a second of the pull-up on the tiny grid through the command line, then a rerun that
-    finds the replay complete (resumes with no step left) and rewrites the comparison."""
+    finds the replay complete (resumes with no step left) and rewrites the comparison.
+    """
     args = ["replay", "pull-up", "--plan", str(PLAN), "--out", str(tmp_path), "--level", "tiny", "--end", "0.5",
             "--min-steps", "2", "--inner-iterations", "2", "--steady-iterations", "5", "--json"]
     assert main(args) == 0

@@ -93,7 +93,8 @@ def test_a_stopped_replay_resumes_to_the_same_history(replay, uninterrupted, tmp
 
 def test_freeze_run_holds_the_state_after_the_freeze(replay, uninterrupted, tmp_path):
     """Thesis Fig. 6.13 set-up: frozen at 0.5 s, 0.5 s more; after the freeze the attitude and the
-    relative wind are those of the freeze instant (1e-12), before it the replay's (1e-12)."""
+    relative wind are those of the freeze instant (1e-12), before it the replay's (1e-12).
+    """
     from saccon_fdm.replay.compare import freeze_split
 
     out_a, _ = uninterrupted
