@@ -40,6 +40,8 @@ def add_parser(sub) -> None:
     p.add_argument("--freeze-at", type=float, default=None, help="freeze the state at this plan time [s]")
     p.add_argument("--settle", type=float, default=1.0, help="time replayed after the freeze [s]")
     p.add_argument("--snapshot", type=float, action="append", default=[], help="plan time whose wall Cp is kept")
+    p.add_argument("--steady-at", type=float, action="append", default=[],
+                   help="plan time of a steady RANS sample (the fusion check; also a snapshot)")
     p.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_replay)
@@ -61,6 +63,31 @@ def _plan_dir(args, tables) -> Path:
     return d
 
 
+def _delta_cp_figures(out: Path) -> list:
+    """Delta-Cp maps: steady minus replay at each steady instant (Eq. 6.10) and consecutive replay
+    snapshots (Eq. 6.11).
+    """
+    from saccon_fdm.replay.plots import plot_delta_cp
+    from saccon_fdm.replay.snapshots import delta_cp, read_snapshots
+
+    if not (out / "snapshots.npz").exists():
+        return []
+    snaps = read_snapshots(out / "snapshots.npz")
+    replay = sorted((v["t_s"], k) for k, v in snaps.items() if k.startswith("replay_t"))
+    paths = []
+    for t, k in replay:
+        st = snaps.get(f"steady_t{t:g}")
+        if st is not None:
+            d = delta_cp(st["cp"], snaps[k]["cp"])
+            paths.append(str(plot_delta_cp(st["x"], st["upper"], d, out / f"delta_cp_steady_t{t:g}.png",
+                                           f"Delta Cp = Cp steady - Cp replay at t = {t:g} s (Eq. 6.10)")))
+    for (t1, k1), (t2, k2) in zip(replay[:-1], replay[1:]):
+        d = delta_cp(snaps[k1]["cp"], snaps[k2]["cp"])
+        paths.append(str(plot_delta_cp(snaps[k1]["x"], snaps[k1]["upper"], d, out / f"delta_cp_t{t1:g}_t{t2:g}.png",
+                                       f"Delta Cp = Cp(t = {t1:g} s) - Cp(t = {t2:g} s) (Eq. 6.11)")))
+    return paths
+
+
 def _replay(args) -> int:
     from cfd.solver.steady import DivergenceError
     from saccon_fdm.replay.report import read_comparison, write_comparison
@@ -72,7 +99,7 @@ def _replay(args) -> int:
                        min_steps=args.min_steps, inner_iterations=args.inner_iterations,
                        steady_iterations=args.steady_iterations, checkpoint_every=args.checkpoint_every,
                        reynolds=args.reynolds, freeze_at_s=args.freeze_at, settle_s=args.settle,
-                       snapshots_s=tuple(args.snapshot))
+                       snapshots_s=tuple(sorted(set(args.snapshot) | set(args.steady_at))))
     plan_dir = _plan_dir(args, tables)
 
     def show(solver, rec):
@@ -87,6 +114,10 @@ def _replay(args) -> int:
     except DivergenceError as e:
         print(f"diverged: {e}; the checkpoint in {args.out} keeps the last good step", file=sys.stderr)
         return 3
+    if args.steady_at and summary["complete"]:
+        from saccon_fdm.replay.steady_samples import write_steady_samples
+
+        write_steady_samples(replay, args.out, sorted(set(args.steady_at)))
     rec = write_comparison(args.out, replay.plan)
     summary["comparison"] = {k: rec[k] for k in ("static", "dynamic", "cm_reference", "thesis")}
     if not args.no_plots:
@@ -95,7 +126,8 @@ def _replay(args) -> int:
         cmp = read_comparison(args.out)
         title = f"{args.name}: {args.kinematics} kinematics, {args.level} grid, {summary['span']} span"
         summary["figures"] = [str(plot_histories(cmp, Path(args.out) / "histories.png", rec, title)),
-                              str(plot_hysteresis(cmp, Path(args.out) / "hysteresis.png", rec, title))]
+                              str(plot_hysteresis(cmp, Path(args.out) / "hysteresis.png", rec, title)),
+                              *_delta_cp_figures(Path(args.out))]
     st = rec["static"]
     text = (f"{args.name}: {summary['steps_done']} / {summary['steps']} steps (dt {summary['dt']:.4g}, "
             f"{summary['mean_inner_iterations']:.1f} inner iterations, {summary['mean_step_wall_s']:.1f} s per step)\n"

@@ -34,12 +34,14 @@ def test_tiny_replay_command_writes_the_outputs(tmp_path, capsys):
     finds the replay complete (resumes with no step left) and rewrites the comparison.
     """
     args = ["replay", "pull-up", "--plan", str(PLAN), "--out", str(tmp_path), "--level", "tiny", "--end", "0.5",
-            "--min-steps", "2", "--inner-iterations", "2", "--steady-iterations", "5", "--json"]
+            "--min-steps", "2", "--inner-iterations", "2", "--steady-iterations", "5", "--snapshot", "0.25",
+            "--steady-at", "0.5", "--json"]
     assert main(args) == 0
     out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert out["steps_done"] == 2 and out["comparison"]["static"]["rating"] in ("Good", "Adequate", "Poor")
     for f in ("replay.csv", "history.csv", "comparison.csv", "comparison.json", "histories.png", "hysteresis.png",
-              "replay.npz", "steady_restart.npz", "replay.json"):
+              "replay.npz", "steady_restart.npz", "replay.json", "steady_samples.json", "delta_cp_steady_t0.5.png",
+              "delta_cp_t0.25_t0.5.png"):
         assert (tmp_path / f).exists(), f
     assert main(args) == 0
     assert json.loads(capsys.readouterr().out.strip().splitlines()[-1])["steps_done"] == 2

@@ -116,3 +116,28 @@ def test_freeze_run_holds_the_state_after_the_freeze(replay, uninterrupted, tmp_
     assert abs(h["alpha_deg"][0] - math.degrees(sp.value("alpha", h["t_s"][0]))) < 1e-3
     split = freeze_split(h["t_s"], h["CL"], 0.5, static=0.1, dynamic=0.1, steady=0.1, settled_window=0.25)
     assert np.isfinite(split["transient"]) and np.isfinite(split["settled"])
+
+
+def test_steady_sample_at_an_instant_and_delta_cp(replay, uninterrupted, tmp_path):
+    """A steady sample at the snapshot instant (0.5 s) on the grid posed at the instant's alpha:
+    alpha of the sample = the replay's relative wind (1e-9 deg); Delta-Cp (Eq. 6.10) face by face
+    has the replay's number of faces and is zero for a surface against itself.
+    """
+    from saccon_fdm.replay.snapshots import delta_cp, read_snapshots
+    from saccon_fdm.replay.steady_samples import write_steady_samples
+
+    out_a, _ = uninterrupted
+    shutil.copy(out_a / "snapshots.npz", tmp_path / "snapshots.npz")
+    s = ReplaySettings(level="tiny", end_s=1.0, min_steps=4, steady_iterations=3)
+    r = build_replay(s, PLAN, plan=replay.plan)
+    from saccon_fdm.replay.run import build_solver
+    build_solver(r)
+    cols = write_steady_samples(r, tmp_path, [0.5])
+    h = read_history(out_a / "replay.csv")
+    i = int(np.argmin(np.abs(h["t_s"] - 0.5)))
+    assert abs(cols["alpha_deg"][0] - h["alpha_deg"][i]) < 1e-9 and np.isfinite(cols["CL"][0])
+    snaps = read_snapshots(tmp_path / "snapshots.npz")
+    d = delta_cp(snaps["steady_t0.5"]["cp"], snaps["replay_t0.5"]["cp"])
+    assert d.shape == snaps["replay_t0.5"]["cp"].shape and np.all(np.isfinite(d))
+    assert np.abs(snaps["steady_t0.5"]["x"] - snaps["replay_t0.5"]["x"]).max() < 1e-9      # same faces, body frame
+    assert np.all(delta_cp(d, d) == 0.0)
