@@ -67,7 +67,7 @@ def _delta_cp_figures(out: Path) -> list:
     """Delta-Cp maps: steady minus replay at each steady instant (Eq. 6.10) and consecutive replay
     snapshots (Eq. 6.11).
     """
-    from saccon_fdm.replay.plots import plot_delta_cp
+    from saccon_fdm.plots.replay import plot_delta_cp
     from saccon_fdm.replay.snapshots import delta_cp, read_snapshots
 
     if not (out / "snapshots.npz").exists():
@@ -121,7 +121,7 @@ def _replay(args) -> int:
     rec = write_comparison(args.out, replay.plan)
     summary["comparison"] = {k: rec[k] for k in ("static", "dynamic", "cm_reference", "thesis")}
     if not args.no_plots:
-        from saccon_fdm.replay.plots import plot_histories, plot_hysteresis
+        from saccon_fdm.plots.replay import plot_histories, plot_hysteresis
 
         cmp = read_comparison(args.out)
         title = f"{args.name}: {args.kinematics} kinematics, {args.level} grid, {summary['span']} span"

@@ -60,7 +60,7 @@ def test_replay_follows_the_plan_and_writes_its_outputs(replay, uninterrupted):
 
 
 def test_comparison_and_figures(replay, uninterrupted):
-    from saccon_fdm.replay.plots import plot_histories, plot_hysteresis
+    from saccon_fdm.plots.replay import plot_histories, plot_hysteresis
     from saccon_fdm.replay.report import read_comparison, write_comparison
 
     out, _ = uninterrupted
