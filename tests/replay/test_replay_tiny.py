@@ -141,3 +141,30 @@ def test_steady_sample_at_an_instant_and_delta_cp(replay, uninterrupted, tmp_pat
     assert d.shape == snaps["replay_t0.5"]["cp"].shape and np.all(np.isfinite(d))
     assert np.abs(snaps["steady_t0.5"]["x"] - snaps["replay_t0.5"]["x"]).max() < 1e-9      # same faces, body frame
     assert np.all(delta_cp(d, d) == 0.0)
+
+
+@pytest.mark.slow
+def test_full_span_replay_with_the_aileron_deflecting(tmp_path):
+    """An edited pull-up with the aileron ramped to 5 deg over the first second: 'auto' takes the full
+    span (the plan is not symmetric), the grid deforms each step and the replay reports a rolling
+    moment; relative wind = plan as on the half span (1e-3 deg).
+    """
+    rec = json.loads((PLAN / "pull_up_plan.json").read_text())
+    sol = rec["solution"]
+    from saccon_fdm.optimal import LGLGrid
+    t = LGLGrid(tuple(sol["breakpoints"]), tuple(sol["nodes_per_segment"])).times(sol["t0"], sol["tf"])
+    for i, ti in enumerate(t):
+        sol["states"][i][13] = math.radians(5.0) * min(ti, 1.0)
+    d = tmp_path / "plan"
+    d.mkdir()
+    (d / "pull_up_plan.json").write_text(json.dumps(rec))
+    s = ReplaySettings(level="tiny", end_s=0.5, min_steps=2, inner_iterations=2, steady_iterations=3)
+    out = tmp_path / "out"
+    summary = run_replay(s, d, out)
+    assert summary["span"] == "full" and summary["complete"]
+    h = read_history(out / "replay.csv")
+    from saccon_fdm.replay.plan_input import read_plan
+    sp = read_plan(d, "pull-up").spline()
+    assert np.abs(h["delta_ail_deg"] - np.degrees(sp.value("delta_ail", h["t_s"]))).max() < 1e-9
+    assert h["delta_ail_deg"][-1] > 2.0
+    assert np.all(np.abs(h["Cl"]) > 0) and np.all(np.isfinite(h["Cl"]))
