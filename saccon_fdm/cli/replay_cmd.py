@@ -90,7 +90,7 @@ def _delta_cp_figures(out: Path) -> list:
 
 def _replay(args) -> int:
     from cfd.solver.steady import DivergenceError
-    from saccon_fdm.replay.report import read_comparison, write_comparison
+    from saccon_fdm.replay.report import format_table_6_2, read_comparison, write_comparison
     from saccon_fdm.replay.run import ReplaySettings, build_replay, run_replay
 
     tables = load_tables(args.tables)
@@ -128,12 +128,8 @@ def _replay(args) -> int:
         summary["figures"] = [str(plot_histories(cmp, Path(args.out) / "histories.png", rec, title)),
                               str(plot_hysteresis(cmp, Path(args.out) / "hysteresis.png", rec, title)),
                               *_delta_cp_figures(Path(args.out))]
-    st = rec["static"]
     text = (f"{args.name}: {summary['steps_done']} / {summary['steps']} steps (dt {summary['dt']:.4g}, "
             f"{summary['mean_inner_iterations']:.1f} inner iterations, {summary['mean_step_wall_s']:.1f} s per step)\n"
-            f"  Table 6.2 row (static tables): dCL {st['CL'][0]:.4f} ({st['CL'][1]:.1f} %), "
-            f"dCD {st['CD'][0]:.4f} ({st['CD'][1]:.1f} %), dCm {st['Cm'][0]:.4f} "
-            f"({st['Cm'][1]:.1f} %): {st['rating']}\n"
-            f"  outputs in {args.out}")
+            + format_table_6_2([rec]) + f"\n  outputs in {args.out}")
     emit(summary, args.json, text)
     return 0 if summary["complete"] else 1

@@ -22,7 +22,7 @@ import numpy as np
 
 from saccon_fdm.replay.compare import COEFFS, THESIS_TABLE_6_2, cm_norm, evaluate, table_histories
 
-__all__ = ["write_comparison", "read_comparison"]
+__all__ = ["write_comparison", "read_comparison", "format_table_6_2"]
 
 
 def write_comparison(out_dir, rp, window=None) -> dict:
@@ -63,3 +63,22 @@ def read_comparison(out_dir) -> dict:
         names = fh.readline().strip().split(",")
     a = np.atleast_2d(np.loadtxt(path, delimiter=",", skiprows=1))
     return {k: a[:, i] for i, k in enumerate(names)}
+
+
+def format_table_6_2(records) -> str:
+    """Markdown table of Table 6.2 rows: ours (against the static tables) beside the thesis's.
+
+    ``records``: ``comparison.json`` records (:func:`write_comparison`), one per manoeuvre.
+    """
+    lines = ["| manoeuvre | source | alpha_max [deg] | dmax CL | dmax CD | dmax Cm | rating |",
+             "|---|---|---|---|---|---|---|"]
+    for rec in records:
+        st = rec["static"]
+        cells = " | ".join(f"{st[c][0]:.3f} ({st[c][1]:.1f} %)" for c in ("CL", "CD", "Cm"))
+        lines.append(f"| {rec['manoeuvre']} | replay (Cm ref {rec['cm_reference']:.3f}) | "
+                     f"{rec['alpha_max_deg']:.1f} | {cells} | {st['rating']} |")
+        th = rec.get("thesis")
+        if th:
+            cells = " | ".join(f"{th[c][0]:.3f} ({th[c][1]:.1f} %)" for c in ("CL", "CD", "Cm"))
+            lines.append(f"| {rec['manoeuvre']} | thesis | {th['alpha_max_deg']:.0f} | {cells} | {th['rating']} |")
+    return "\n".join(lines)

@@ -72,6 +72,9 @@ def test_comparison_and_figures(replay, uninterrupted):
     # the static tables at the start: trimmed flight, so Cm about the CG is 0 to the trim's accuracy
     assert abs(cmp["Cm_static"][0]) < 5e-3
     assert json.loads((out / "comparison.json").read_text())["manoeuvre"] == "pull-up"
+    from saccon_fdm.replay.report import format_table_6_2
+    table = format_table_6_2([rec]).splitlines()
+    assert len(table) == 4 and table[3].startswith("| pull-up | thesis | 4 | 0.011 (2.0 %)") and "Good" in table[3]
     assert plot_histories(cmp, out / "h.png", rec).stat().st_size > 0
     assert plot_hysteresis(cmp, out / "y.png", rec).stat().st_size > 0
 
