@@ -40,15 +40,16 @@ def run_bench(plan_dir, name="pull-up", level="tiny", steps=3, steady_iterations
         return rec["step"] >= steps
 
     with tempfile.TemporaryDirectory() as out:
-        t1 = time.perf_counter()
+        t1, c1 = time.perf_counter(), time.process_time()
         summary = run_replay(s, plan_dir, out, replay=replay, callback=stop)
-        total = time.perf_counter() - t1
+        total, cpu = time.perf_counter() - t1, time.process_time() - c1
     rec = replay.solver.records
     per_step = np.array([r["wall_time"] for r in rec])
     inner = np.array([r["inner_iterations"] for r in rec])
     return {"name": name, "level": level, "span": replay.span, "kinematics": kinematics,
             "cells": int(replay.solver.sys.ncells), "plan_read_s": t_plan, "steady_iterations": steady_iterations,
-            "setup_and_steady_s": total - float(per_step.sum()), "steps": len(rec), "replay_steps": replay.steps,
+            "setup_and_steady_s": total - float(per_step.sum()), "cpu_s": cpu, "wall_s": total, "steps": len(rec),
+            "replay_steps": replay.steps,
             "dt": replay.dt, "inner_iterations": inner.tolist(), "inner_drop": [r["inner_drop"] for r in rec],
             "step_s": per_step.tolist(), "mean_step_s": float(per_step.mean()),
             "mean_inner_iterations": float(inner.mean()),
@@ -66,6 +67,8 @@ def format_bench(i: dict) -> str:
     for n, (it, dr, t) in enumerate(zip(i["inner_iterations"], i["inner_drop"], i["step_s"]), start=1):
         lines.append(f"  step {n}: {it} inner iterations, drop {dr:.1e}, {t:.1f} s")
     goal = "" if i["goal_s"] is None else f" (goal < {i['goal_s'] / 3600:.0f} h)"
+    lines.append(f"  process CPU time {i['cpu_s']:.0f} s over {i['wall_s']:.0f} s of wall time (set-up, steady start, "
+                 f"steps): a CPU share of {i['cpu_s'] / max(i['wall_s'], 1e-9):.2f}")
     lines.append(f"  mean {i['mean_step_s']:.2f} s per physical step, {i['mean_inner_iterations']:.1f} inner "
                  f"iterations ({i['s_per_inner_iteration']:.2f} s each); estimated whole replay "
                  f"{i['estimated_replay_s'] / 60:.1f} min{goal}")

@@ -45,3 +45,17 @@ def test_tiny_replay_command_writes_the_outputs(tmp_path, capsys):
         assert (tmp_path / f).exists(), f
     assert main(args) == 0
     assert json.loads(capsys.readouterr().out.strip().splitlines()[-1])["steps_done"] == 2
+
+
+def test_bench_report_names_the_figures():
+    """The benchmark's text report (``saccon-fdm bench replay``) from a result dict of its own keys."""
+    from saccon_fdm.bench.replay import GOALS_S, format_bench
+
+    info = {"name": "pull-up", "kinematics": "full", "level": "tiny", "span": "half", "cells": 1664,
+            "replay_steps": 82, "dt": 1.73, "plan_read_s": 10.0, "steady_iterations": 30,
+            "setup_and_steady_s": 50.0, "inner_iterations": [10, 10], "inner_drop": [1.8, 0.9], "step_s": [22.0, 8.0],
+            "mean_step_s": 15.0, "mean_inner_iterations": 10.0, "s_per_inner_iteration": 1.5,
+            "estimated_replay_s": 1230.0, "goal_s": GOALS_S["pull-up"], "cpu_s": 60.0, "wall_s": 120.0}
+    text = format_bench(info)
+    assert "82 steps of dt 1.73" in text and "estimated whole replay 20.5 min (goal < 2 h)" in text
+    assert "CPU share of 0.50" in text and "step 2: 10 inner iterations" in text
