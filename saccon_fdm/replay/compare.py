@@ -12,6 +12,9 @@
   12.5 deg about the manoeuvre's CG (the thesis: |Cm| 0.183 about 0.4 m, 0.015 about 0.55 m;
   :func:`cm_norm` computes it from our tables for our CG).
 - :data:`THESIS_TABLE_6_2`: the thesis's table, for the comparison.
+- :func:`step_independence`: the time-step check of a replay segment: the largest change of
+  each coefficient between a replay and one with half the step, at the coarse replay's
+  times, as a fraction of the coefficient's range over the segment (the criterion: < 1 %).
 - :func:`freeze_split`: the decomposition of thesis Fig. 6.13 of the difference between the
   static tables and the replay at a frozen state: fusion (steady RANS minus static table,
   Delta C1), unsteady topology (settled replay minus steady RANS, Delta C2), vortex
@@ -30,7 +33,7 @@ import math
 import numpy as np
 
 __all__ = ["COEFFS", "NORMS", "RATINGS", "THESIS_TABLE_6_2", "rating", "evaluate", "table_histories", "cm_norm",
-           "freeze_split"]
+           "freeze_split", "step_independence"]
 
 COEFFS = ("CL", "CD", "CY", "Cl", "Cm", "Cn")
 NORMS = {"CL": 0.541, "CD": 0.063}
@@ -203,3 +206,35 @@ def freeze_split(t, c, t_freeze: float, static: float, dynamic: float, steady: f
             "fusion": steady - static, "topology": settled - steady, "transient": transient,
             "decay_time_s": _decay_time(ta, ca, settled), "dynamic": dynamic - static, "settled": settled,
             "at_freeze": float(ca[0])}
+
+
+def step_independence(t_coarse, coarse: dict, t_fine, fine: dict, limit: float = 0.01,
+                      coefficients=("CL", "CD", "Cm")) -> dict:
+    """Change of the loads when the time step is halved, as a fraction of their range.
+
+    Parameters
+    ----------
+    t_coarse, t_fine : array_like
+        Step times [s] of the replay and of the replay with half the step (the fine times must
+        include the coarse ones to 1e-9 s).
+    coarse, fine : dict
+        Coefficient histories.
+    limit : float
+        Largest allowed fraction (the issue's 1 %).
+
+    Returns
+    -------
+    dict
+        ``{coef: fraction}``, ``worst`` and ``passed``.
+    """
+    tc, tf = np.asarray(t_coarse, float), np.asarray(t_fine, float)
+    idx = np.searchsorted(tf, tc - 1e-9)
+    if np.any(idx >= tf.size) or np.any(np.abs(tf[np.minimum(idx, tf.size - 1)] - tc) > 1e-9):
+        raise ValueError("step independence: the fine replay's times must include every coarse step time")
+    out = {}
+    for c in coefficients:
+        yc, yf = np.asarray(coarse[c], float), np.asarray(fine[c], float)[idx]
+        span = float(max(yc.max(), yf.max()) - min(yc.min(), yf.min()))
+        out[c] = float(np.abs(yc - yf).max() / span) if span > 0 else 0.0
+    worst = max(coefficients, key=lambda c: out[c])
+    return {**out, "worst": worst, "passed": bool(out[worst] < limit)}

@@ -78,3 +78,26 @@ def test_freeze_split_of_an_exponential_transient():
     assert out["settled_flow"] and flat["settled_flow"]
     # a flow still drifting at the end (a ramp) is not settled
     assert not freeze_split(t, np.where(t < tf, 0.0, t), tf, 0.0, 0.0, 0.0, 0.5)["settled_flow"]
+
+
+def test_step_independence_measures_the_change_against_the_range():
+    """Fine history = coarse + 0.5 % (then 2 %) of the range at one coarse step: passes the 1 %
+    criterion, then fails it; fine times that miss a coarse step are refused.
+    """
+    from saccon_fdm.replay.compare import step_independence
+
+    tc = np.linspace(0.0, 2.0, 11)
+    tf = np.linspace(0.0, 2.0, 21)
+    base = {c: 0.5 * tf for c in ("CL", "CD", "Cm")}              # range over [0, 2]: 1.0
+    coarse = {c: v[::2].copy() for c, v in base.items()}
+    fine = {c: v.copy() for c, v in base.items()}
+    fine["Cm"][8] += 0.005                                        # at t = 0.8, a coarse step
+    r = step_independence(tc, coarse, tf, fine)
+    assert r["Cm"] == pytest.approx(0.005, rel=1e-9) and r["CL"] == 0.0 and r["passed"] and r["worst"] == "Cm"
+    fine["CD"][12] += 0.02
+    r = step_independence(tc, coarse, tf, fine)
+    assert not r["passed"] and r["worst"] == "CD" and r["CD"] == pytest.approx(0.02, rel=1e-9)
+    fine["Cm"][9] += 1.0                                          # between coarse steps: not compared
+    assert step_independence(tc, coarse, tf, fine)["Cm"] == pytest.approx(0.005, rel=1e-9)
+    with pytest.raises(ValueError, match="include every coarse step"):
+        step_independence(tc, coarse, np.linspace(0.0, 2.0, 15), {c: np.zeros(15) for c in coarse})
