@@ -6,11 +6,11 @@
     <filecreationdate>2026-12-20</filecreationdate>
     <version>saccon_fdm 0.1.0</version>
     <description>SACCON UCAV at full scale (13 m span) with pitch/yaw thrust vectoring; aerodynamic tables: kriging (fused fidelity)</description>
-    <note>tables: source=kriging fidelity=fused configuration=sle created=2026-12-20T00:16:28+00:00 code=0.1.0+gc6cfb1d8818e</note>
+    <note>tables: source=kriging fidelity=fused configuration=sle created=2026-12-20T01:00:58+00:00 code=0.1.0+gf567f73ee3cd.dirty</note>
     <note>baseline tables: rans (fused fidelity with vlm, correction, 9 samples)</note>
     <note>aileron tables: vlm (low fidelity)</note>
     <note>dynamic tables: vlm (low fidelity)</note>
-    <note>sampled (validated) range: alpha_deg [0, 20], beta_deg [0, 0], delta_ail_deg [0, 0], mach [0.17, 0.17]</note>
+    <note>sampled (validated) range: alpha_deg [0, 20], beta_deg [-13.1124, 0], delta_ail_deg [0, 0], mach [0.17, 0.264724]</note>
     <note>CG 4.2132 m aft of apex (model scale 0.49829 m); AERORP = MRP 5.0732 m</note>
     <note>dynamic derivatives for rotations about the CG (moved from the MRP, saccon_fdm.tables.rate_centre); moments about AERORP</note>
     <limitation>tables clamp outside their breakpoints: watch aero/envelope/outside</limitation>
@@ -315,7 +315,7 @@
       </or>
     </function>
     <function name="aero/validity/mach-outside">
-      <description>1 when velocities/mach lies outside the sampled range [0.17, 0.17]</description>
+      <description>1 when velocities/mach lies outside the sampled range [0.17, 0.264724]</description>
       <or>
         <lt>
           <property>velocities/mach</property>
@@ -323,7 +323,7 @@
         </lt>
         <gt>
           <property>velocities/mach</property>
-          <value> 0.17 </value>
+          <value> 0.264724429 </value>
         </gt>
       </or>
     </function>
@@ -341,11 +341,11 @@
       </or>
     </function>
     <function name="aero/validity/beta-outside">
-      <description>1 when aero/beta-deg lies outside the sampled range [0, 0]</description>
+      <description>1 when aero/beta-deg lies outside the sampled range [-13.1124, 0]</description>
       <or>
         <lt>
           <property>aero/beta-deg</property>
-          <value> 0 </value>
+          <value> -13.112377636 </value>
         </lt>
         <gt>
           <property>aero/beta-deg</property>
