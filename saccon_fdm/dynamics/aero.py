@@ -97,33 +97,59 @@ class InterpolantAero:
             raise ValueError(f"method = {method!r}: allowed {list(METHODS)}")
         self.tables = tables
         self.method = method
-        self._base = {c: self._interpolant(f"base_{c}", tables.baseline[c]) for c in COEFFICIENTS}
-        self._ail = {c: self._interpolant(f"ail_{c}", tables.aileron[c]) for c in COEFFICIENTS}
-        self._dyn = {n: self._interpolant(f"dyn_{n}", t) for n, t in tables.dynamic.items()}
+        self._base = self._grouped("base", tables.baseline)
+        self._ail = self._grouped("ail", tables.aileron)
+        self._dyn = self._grouped("dyn", tables.dynamic)
 
     def with_tables(self, tables: AeroTableModel) -> "InterpolantAero":
         """The same model on other tables (e.g. with the rate derivatives about the CG)."""
         return InterpolantAero(tables, self.method)
 
-    def _interpolant(self, name, table):
-        grid = [list(a.breakpoints) for a in table.axes]
-        values = np.asarray(table.values).ravel(order="F")  # CasADi: first axis fastest
+    def _grouped(self, prefix: str, tables: dict) -> list:
+        """[(names, interpolant)]: one multi-output interpolant per set of tables on the same axes.
+
+        Tables on identical breakpoints share one ``casadi.interpolant`` whose outputs are the
+        tables in order: the same values as one interpolant each, with the basis evaluated once
+        (about half the cost of a Hessian of the equations of motion; see docs/optimal.md).
+        """
+        groups: dict = {}
+        for name, table in tables.items():
+            key = tuple((a.name, tuple(a.breakpoints)) for a in table.axes)
+            groups.setdefault(key, []).append(name)
+        return [(tuple(names), self._interpolant(f"{prefix}_{'_'.join(names)}", [tables[n] for n in names]))
+                for names in groups.values()]
+
+    def _interpolant(self, name, tables):
+        axes = tables[0].axes
+        grid = [list(a.breakpoints) for a in axes]
+        # CasADi: first axis fastest, the outputs fastest of all
+        values = np.stack([np.asarray(t.values).ravel(order="F") for t in tables], axis=1).ravel()
         if self.method == "linear":
             return ca.interpolant(name, "linear", grid, values)
-        degree = [1 if len(g) < 4 or a.name == "mach" else 3 for g, a in zip(grid, table.axes)]
+        degree = [1 if len(g) < 4 or a.name == "mach" else 3 for g, a in zip(grid, axes)]
         return ca.interpolant(name, "bspline", grid, values, {"degree": degree})
+
+    @staticmethod
+    def _evaluate(groups: list, point) -> dict:
+        """Name -> value of every table at ``point`` (CasADi column of the axis values)."""
+        out = {}
+        for names, fun in groups:
+            values = fun(point)
+            for i, n in enumerate(names):
+                out[n] = values[i]
+        return out
 
     def coefficients(self, mach, alpha, beta, delta_ail, p_hat, q_hat, r_hat) -> dict:
         """Six coefficients [-] at one condition (CasADi expressions); angles [rad]."""
         deg = 180.0 / math.pi
         a, b, d = alpha * deg, beta * deg, delta_ail * deg
         rates = (p_hat, q_hat, r_hat)
-        out = {}
-        for c in COEFFICIENTS:
-            out[c] = self._base[c](ca.vertcat(mach, a, b)) + self._ail[c](ca.vertcat(mach, a, d))
-        for name, fun in self._dyn.items():
+        base = self._evaluate(self._base, ca.vertcat(mach, a, b))
+        ail = self._evaluate(self._ail, ca.vertcat(mach, a, d))
+        out = {c: base[c] + ail[c] for c in COEFFICIENTS}
+        for name, value in self._evaluate(self._dyn, a).items():
             coef, rate = DYNAMIC_TERMS[name]
-            out[coef] = out[coef] + fun(a) * rates[_RATE_INDEX[rate]]
+            out[coef] = out[coef] + value * rates[_RATE_INDEX[rate]]
         return out
 
 
@@ -156,18 +182,20 @@ def table_difference(tables: AeroTableModel, method: str = "bspline", points_per
 
     out = {}
     for group, funs in (("baseline", model._base), ("aileron", model._ail)):
-        for c, fun in funs.items():
-            table = getattr(tables, group)[c]
+        for names, fun in funs:
+            table = getattr(tables, group)[names[0]]
             m = np.unique(
                 np.concatenate([table.axes[0].array, 0.5 * (table.axes[0].array[1:] + table.axes[0].array[:-1])])
             )
             grids = np.meshgrid(m, fine(table.axes[1]), fine(table.axes[2]), indexing="ij")
             pts = np.vstack([g.ravel() for g in grids])
-            approx = np.asarray(fun(pts)).ravel()
-            exact = table(*pts)
-            out[f"{c}_{group}"] = float(np.max(np.abs(approx - exact)))
-    for name, fun in model._dyn.items():
-        table = tables.dynamic[name]
-        a = fine(table.axes[0])
-        out[name] = float(np.max(np.abs(np.asarray(fun(a[None, :])).ravel() - table(a))))
+            approx = np.asarray(fun(pts))
+            for i, c in enumerate(names):
+                exact = getattr(tables, group)[c](*pts)
+                out[f"{c}_{group}"] = float(np.max(np.abs(approx[i] - exact)))
+    for names, fun in model._dyn:
+        a = fine(tables.dynamic[names[0]].axes[0])
+        approx = np.asarray(fun(a[None, :]))
+        for i, name in enumerate(names):
+            out[name] = float(np.max(np.abs(approx[i] - tables.dynamic[name](a))))
     return out
