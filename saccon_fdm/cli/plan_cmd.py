@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import argparse
+
 from saccon_fdm.cli.common import emit, load_tables
 
 __all__ = ["add_parser"]
@@ -15,7 +17,9 @@ def add_parser(sub) -> None:
     p.add_argument("--out", default=None, help="output folder (default: manoeuvres/NAME)")
     p.add_argument("--tables", default=None, help="table directory (default: embedded SLE vlm)")
     p.add_argument(
-        "--no-polish", action="store_true", help="keep the B-spline solution (no re-solve on the exact tables)"
+        "--polish", action=argparse.BooleanOptionalAction, default=None,
+        help="re-solve on the exact (linear) tables from the B-spline plan (default off: it does not converge on "
+             "the tables' kinks; see docs/optimal.md)",
     )
     p.add_argument(
         "--no-polish-restart",
@@ -46,7 +50,8 @@ def _plan(args) -> int:
     result = plan(
         args.name,
         load_tables(args.tables),
-        PlanSettings(polish=not args.no_polish, refine=not args.no_refine, polish_restart=not args.no_polish_restart),
+        PlanSettings(**({} if args.polish is None else {"polish": args.polish}), refine=not args.no_refine,
+                     polish_restart=not args.no_polish_restart),
     )
     out = args.out or f"manoeuvres/{args.name}"
     paths = write_outputs(result, out, draw=None if args.no_plots else draw_plan)

@@ -57,6 +57,11 @@ def envelope_bounds(tables: AeroTableModel, margin_deg: float = 0.0) -> dict[str
 class TableAero:
     """The table model on numpy floats (JSBSim's multilinear interpolation).
 
+    Inside the envelope the tables are evaluated by :class:`InterpolantAero` with
+    ``method="linear"`` (the same multilinear interpolation, equal to round-off, in one compiled
+    call instead of 21 table look-ups); outside it, by the tables themselves, which raise or
+    clamp as ``on_outside`` says.
+
     Parameters
     ----------
     tables : AeroTableModel
@@ -68,11 +73,29 @@ class TableAero:
     def __init__(self, tables: AeroTableModel, on_outside: str = "raise"):
         self.tables = tables
         self.on_outside = on_outside
+        self._fast = None
+        env = tables.envelope
+        self._bounds = np.array([env["mach"], env["alpha_deg"], env["beta_deg"], env["delta_ail_deg"]], float)
+
+    def _inside(self, mach, alpha, beta, delta_ail) -> bool:
+        x = np.array([mach, math.degrees(alpha), math.degrees(beta), math.degrees(delta_ail)])
+        return bool(np.all((x >= self._bounds[:, 0]) & (x <= self._bounds[:, 1])))
+
+    def _fast_function(self) -> ca.Function:
+        if self._fast is None:
+            z = ca.SX.sym("z", 7)
+            c = InterpolantAero(self.tables, "linear").coefficients(*ca.vertsplit(z))
+            self._fast = ca.Function("table_aero", [z], [ca.vertcat(*[c[k] for k in COEFFICIENTS])])
+        return self._fast
 
     def coefficients(self, mach, alpha, beta, delta_ail, p_hat, q_hat, r_hat) -> dict:
         """Six coefficients [-] at one condition; angles [rad], rates non-dimensional."""
-        cond = AeroConditions(mach=float(mach), alpha=float(alpha), beta=float(beta), delta_ail=float(delta_ail),
-                              p_hat=float(p_hat), q_hat=float(q_hat), r_hat=float(r_hat))
+        args = [float(v) for v in (mach, alpha, beta, delta_ail, p_hat, q_hat, r_hat)]
+        if self._inside(*args[:4]):
+            values = np.asarray(self._fast_function()(args)).ravel()
+            return {k: float(v) for k, v in zip(COEFFICIENTS, values)}
+        cond = AeroConditions(mach=args[0], alpha=args[1], beta=args[2], delta_ail=args[3],
+                              p_hat=args[4], q_hat=args[5], r_hat=args[6])
         c = self.tables.coefficients(cond, on_outside=self.on_outside).as_dict()
         return {k: float(v[0]) for k, v in c.items()}
 

@@ -32,6 +32,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from cfd.fields import check_fields, setting
 from saccon_fdm.dynamics.aero import TableAero
 from saccon_fdm.dynamics.eom import STATE_NAMES, RigidBodyModel
 from saccon_fdm.dynamics.jsbsim_bridge import ComparisonFDM, write_planet
@@ -74,8 +75,8 @@ class CheckSettings:
         :func:`~saccon_fdm.dynamics.aero.table_difference`, and that error grows over 20 s.
     """
 
-    segment_s: float = 1.0
-    dt: float = 1.0 / 240.0
+    segment_s: float = setting(1.0, lo=0.05, hi=60.0, doc="re-initialised segment length [s]")
+    dt: float = setting(1.0 / 240.0, lo=1e-4, hi=0.05, doc="JSBSim time step [s]")
     derivative_rtol: float = 1e-2
     segment_tol: dict = field(default_factory=lambda: dict(SEGMENT_TOLERANCES))
     open_loop_tol: dict | None = field(
@@ -83,10 +84,7 @@ class CheckSettings:
     )
 
     def __post_init__(self) -> None:
-        if not 0.05 <= self.segment_s <= 60.0:
-            raise ValueError(f"CheckSettings.segment_s = {self.segment_s!r}: allowed [0.05, 60] s")
-        if not 1e-4 <= self.dt <= 0.05:
-            raise ValueError(f"CheckSettings.dt = {self.dt!r}: allowed [1e-4, 0.05] s")
+        check_fields(self, "CheckSettings")
         for name in ("segment_tol", "open_loop_tol"):
             tol = getattr(self, name)
             if tol is not None and set(tol) - set(_GROUPS):

@@ -51,11 +51,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from cfd.fields import check_fields, setting
 from saccon_fdm.manoeuvres.accuracy import SEGMENT_TOLERANCES, discretisation_errors, normalised_errors
 from saccon_fdm.manoeuvres.library import get_spec
 from saccon_fdm.manoeuvres.problem import ManoeuvreProblem, build_problem
 from saccon_fdm.manoeuvres.spec import ManoeuvreSpec
 from saccon_fdm.optimal import IpoptSettings, LGLGrid, LGLTranscription, Solution
+from saccon_fdm.optimal.settings import check_flags
 from saccon_fdm.tables.model import AeroTableModel
 
 __all__ = ["PlanSettings", "ManoeuvrePlan", "plan"]
@@ -94,32 +96,20 @@ class PlanSettings:
         No split beyond this many segments.
     """
 
-    aero_method: str = "bspline"
-    polish: bool = True
-    max_iter: int = 1500
-    polish_max_iter: int = 150
+    aero_method: str = setting("bspline", choices=("bspline", "linear"), doc="interpolant of the first solve")
+    polish: bool = False
+    max_iter: int = setting(1500, lo=1, integer=True, doc="IPOPT iteration limit of the first solve")
+    polish_max_iter: int = setting(150, lo=1, integer=True, doc="IPOPT iteration limit of the polish")
     polish_restart: bool = True
-    tol: float = 1e-7
+    tol: float = setting(1e-7, lo=0.0, hi=1e-2, lo_open=True, hi_open=True, doc="IPOPT tolerance")
     refine: bool = True
-    refine_target: float = 0.4
-    max_refinements: int = 4
-    max_segments: int = 48
+    refine_target: float = setting(0.4, lo=0.0, hi=1.0, lo_open=True, doc="error target / check tolerance")
+    max_refinements: int = setting(4, lo=0, integer=True, doc="refinement passes per stage")
+    max_segments: int = setting(48, lo=1, integer=True, doc="no split beyond this many segments")
 
     def __post_init__(self) -> None:
-        if self.aero_method not in ("bspline", "linear"):
-            raise ValueError(f"PlanSettings.aero_method = {self.aero_method!r}: allowed ['bspline', 'linear']")
-        if isinstance(self.max_iter, bool) or not isinstance(self.max_iter, int) or self.max_iter < 1:
-            raise ValueError(f"PlanSettings.max_iter = {self.max_iter!r}: must be an integer >= 1")
-        if not 0.0 < self.tol < 1e-2:
-            raise ValueError(f"PlanSettings.tol = {self.tol!r}: allowed (0, 1e-2)")
-        if not 0.0 < self.refine_target <= 1.0:
-            raise ValueError(f"PlanSettings.refine_target = {self.refine_target!r}: allowed (0, 1]")
-        if not isinstance(self.polish_restart, bool):
-            raise ValueError(f"PlanSettings.polish_restart = {self.polish_restart!r}: must be True or False")
-        for name, low in (("polish_max_iter", 1), ("max_refinements", 0), ("max_segments", 1)):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < low:
-                raise ValueError(f"PlanSettings.{name} = {v!r}: must be an integer >= {low}")
+        check_fields(self, "PlanSettings")
+        check_flags(self, "PlanSettings")
 
 
 @dataclass(frozen=True)

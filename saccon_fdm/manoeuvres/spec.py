@@ -23,6 +23,8 @@ import math
 from dataclasses import dataclass, field, replace
 from typing import Mapping
 
+from cfd.fields import check_fields, setting
+
 __all__ = ["VARIABLES", "OBJECTIVES", "RateLimits", "ManoeuvreSpec"]
 
 VARIABLES = {
@@ -65,14 +67,12 @@ class RateLimits:
         [1/s]; the JSBSim turbine spools at about 1 per second, so 0.5 keeps the thrust lag small.
     """
 
-    tv_deg_s: float = 40.0
-    aileron_deg_s: float = 60.0
-    throttle_per_s: float = 0.5
+    tv_deg_s: float = setting(40.0, lo=0.0, lo_open=True, doc="thrust-vector rate [deg/s]")
+    aileron_deg_s: float = setting(60.0, lo=0.0, lo_open=True, doc="aileron rate [deg/s]")
+    throttle_per_s: float = setting(0.5, lo=0.0, lo_open=True, doc="throttle rate [1/s]")
 
     def __post_init__(self) -> None:
-        for name in ("tv_deg_s", "aileron_deg_s", "throttle_per_s"):
-            if not getattr(self, name) > 0.0:
-                raise ValueError(f"RateLimits.{name} = {getattr(self, name)!r}: must be > 0")
+        check_fields(self, "RateLimits")
 
     def si(self) -> tuple[float, float, float, float]:
         """Limits of (eta_theta', delta_ail', eta_psi', eta_T') in [rad/s] and [1/s]."""
@@ -120,10 +120,10 @@ class ManoeuvreSpec:
     description: str
     reference: str = ""
     cg: str | float = "auto"
-    speed_mps: float = 80.0
-    altitude_m: float = 305.0
+    speed_mps: float = setting(80.0, lo=10.0, hi=200.0, doc="initial trimmed speed [m/s]")
+    altitude_m: float = setting(305.0, lo=0.0, hi=11000.0, doc="initial altitude [m]")
     duration_s: tuple = (5.0, 60.0)
-    objective: str = "min_time"
+    objective: str = setting("min_time", choices=OBJECTIVES)
     bounds: Mapping = field(default_factory=dict)
     relative_bounds: Mapping = field(default_factory=dict)
     final: Mapping = field(default_factory=dict)
@@ -131,15 +131,14 @@ class ManoeuvreSpec:
     midpoint: Mapping = field(default_factory=dict)
     midpoint_relative: Mapping = field(default_factory=dict)
     rate_limits: RateLimits = field(default_factory=RateLimits)
-    effort_weight: float = 1e-2
-    lateral_weight: float = 0.0
-    segments: int = 4
-    nodes_per_segment: int = 8
+    effort_weight: float = setting(1e-2, lo=0.0, doc="weight of the squared effector rates [1/s]")
+    lateral_weight: float = setting(0.0, lo=0.0, doc="weight of the squared lateral motion [1/s]")
+    segments: int = setting(4, lo=1, integer=True, doc="LGL segments of the first solve")
+    nodes_per_segment: int = setting(8, lo=3, integer=True, doc="LGL nodes per segment")
     alpha_beta_margin_deg: float = 0.5
 
     def __post_init__(self) -> None:
-        if self.objective not in OBJECTIVES:
-            raise ValueError(f"ManoeuvreSpec.objective = {self.objective!r}: allowed {list(OBJECTIVES)}")
+        check_fields(self, "ManoeuvreSpec")
         lo, hi = _pair("duration_s", self.duration_s, "duration_s")
         if not 0.0 < lo <= hi <= 600.0:
             raise ValueError(f"ManoeuvreSpec.duration_s = {self.duration_s!r}: allowed 0 < lower <= upper <= 600 s")
@@ -151,21 +150,8 @@ class ManoeuvreSpec:
                     raise ValueError(f"ManoeuvreSpec.{where}: unknown key {key!r}; allowed {sorted(VARIABLES)}")
                 checked[key] = _pair(key, value, where)
             object.__setattr__(self, where, checked)
-        if not 10.0 <= self.speed_mps <= 200.0:
-            raise ValueError(f"ManoeuvreSpec.speed_mps = {self.speed_mps!r}: allowed [10, 200] m/s")
-        if not 0.0 <= self.altitude_m <= 11000.0:
-            raise ValueError(f"ManoeuvreSpec.altitude_m = {self.altitude_m!r}: allowed [0, 11000] m")
-        if not self.effort_weight >= 0.0:
-            raise ValueError(f"ManoeuvreSpec.effort_weight = {self.effort_weight!r}: must be >= 0")
-        if not self.lateral_weight >= 0.0:
-            raise ValueError(f"ManoeuvreSpec.lateral_weight = {self.lateral_weight!r}: must be >= 0")
         if self.objective == "min_effort" and self.effort_weight == 0.0:
             raise ValueError("ManoeuvreSpec.effort_weight = 0 with objective 'min_effort': the cost would vanish")
-        for name, low in (("segments", 1), ("nodes_per_segment", 3)):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < low:
-                raise ValueError(f"ManoeuvreSpec.{name} = {v!r}: must be an integer >= {low}")
-
         if (self.midpoint or self.midpoint_relative) and not (lo == hi and self.segments % 2 == 0):
             raise ValueError(f"ManoeuvreSpec {self.name!r}: midpoint constraints need a fixed duration_s and an even "
                              f"number of segments (got duration_s={self.duration_s}, segments={self.segments})")

@@ -7,7 +7,9 @@ import math
 from dataclasses import dataclass, field
 from typing import Any, Mapping
 
-__all__ = ["IpoptSettings", "RefinementSettings", "settings_from_mapping"]
+from cfd.fields import SettingsError, check_fields, setting
+
+__all__ = ["IpoptSettings", "RefinementSettings", "check_flags", "settings_from_mapping"]
 
 LINEAR_SOLVERS = ("mumps", "ma27", "ma57", "ma77", "ma86", "ma97", "pardiso", "spral")
 HESSIANS = ("exact", "limited-memory")
@@ -17,19 +19,23 @@ STANDALONE_TOL = 1e-8
 """IPOPT tolerance of a single solve when :attr:`IpoptSettings.tol` is None."""
 
 
-def _check_int(value, field_name: str, low: int) -> None:
-    if isinstance(value, bool) or not isinstance(value, int) or value < low:
-        raise ValueError(f"{field_name}={value!r} must be an integer >= {low}")
+def check_flags(obj, where: str) -> None:
+    """Every field annotated ``bool`` holds True or False (``check_fields`` checks the rest).
+
+    Raises
+    ------
+    SettingsError
+        ``"{where}.{name} = {value!r}: must be True or False"``.
+    """
+    for f in dataclasses.fields(obj):
+        value = getattr(obj, f.name)
+        if f.type in ("bool", bool) and not isinstance(value, bool):
+            raise SettingsError(f"{where}.{f.name} = {value!r}: must be True or False")
 
 
 def _check_pos(value, field_name: str) -> None:
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not (value > 0 and math.isfinite(value)):
-        raise ValueError(f"{field_name}={value!r} must be a finite number > 0")
-
-
-def _check_choice(value, field_name: str, allowed: tuple[str, ...]) -> None:
-    if value not in allowed:
-        raise ValueError(f"{field_name}={value!r} is not allowed; choose one of {list(allowed)}")
+        raise SettingsError(f"{field_name} = {value!r}: must be a finite number > 0")
 
 
 @dataclass(frozen=True)
@@ -72,36 +78,25 @@ class IpoptSettings:
         Further raw IPOPT options (name -> value), passed on unchanged.
     """
 
-    max_iter: int = 3000
-    tol: float | None = None
-    constr_viol_tol: float | None = None
-    acceptable_tol: float | None = None
-    feasibility_tol: float = 1e-6
-    linear_solver: str = "mumps"
-    hessian: str = "exact"
-    mu_strategy: str = "adaptive"
-    print_level: int = 0
+    max_iter: int = setting(3000, lo=0, integer=True, doc="IPOPT iteration limit")
+    tol: float | None = setting(None, lo=0.0, lo_open=True, doc="IPOPT optimality tolerance (None: tied)")
+    constr_viol_tol: float | None = setting(None, lo=0.0, lo_open=True, doc="constraint violation (None: tied)")
+    acceptable_tol: float | None = setting(None, lo=0.0, lo_open=True, doc="acceptable level (None: tied)")
+    feasibility_tol: float = setting(1e-6, lo=0.0, lo_open=True, doc="largest violation of a 'feasible' stop")
+    linear_solver: str = setting("mumps", choices=LINEAR_SOLVERS)
+    hessian: str = setting("exact", choices=HESSIANS)
+    mu_strategy: str = setting("adaptive", choices=MU_STRATEGIES)
+    print_level: int = setting(0, lo=0, hi=12, integer=True, doc="IPOPT console output (0: silent)")
     expand: bool = True
-    symbolic: str = "SX"
+    symbolic: str = setting("SX", choices=SYMBOLICS)
     warm_start_multipliers: bool = False
     extra: Mapping[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        _check_int(self.max_iter, "IpoptSettings.max_iter", 0)
-        for name in ("tol", "constr_viol_tol", "acceptable_tol", "feasibility_tol"):
-            if getattr(self, name) is not None or name == "feasibility_tol":
-                _check_pos(getattr(self, name), f"IpoptSettings.{name}")
-        _check_choice(self.linear_solver, "IpoptSettings.linear_solver", LINEAR_SOLVERS)
-        _check_choice(self.hessian, "IpoptSettings.hessian", HESSIANS)
-        _check_choice(self.mu_strategy, "IpoptSettings.mu_strategy", MU_STRATEGIES)
-        _check_choice(self.symbolic, "IpoptSettings.symbolic", SYMBOLICS)
-        if isinstance(self.print_level, bool) or self.print_level not in range(13):
-            raise ValueError(f"IpoptSettings.print_level={self.print_level!r} must be an integer 0..12")
-        for name in ("expand", "warm_start_multipliers"):
-            if not isinstance(getattr(self, name), bool):
-                raise ValueError(f"IpoptSettings.{name}={getattr(self, name)!r} must be True or False")
+        check_fields(self, "IpoptSettings")
+        check_flags(self, "IpoptSettings")
         if not isinstance(self.extra, Mapping) or not all(isinstance(k, str) for k in self.extra):
-            raise ValueError(f"IpoptSettings.extra={self.extra!r} must map IPOPT option names to values")
+            raise SettingsError(f"IpoptSettings.extra = {self.extra!r}: must map IPOPT option names to values")
         object.__setattr__(self, "extra", dict(self.extra))
 
     def for_accuracy(self, accuracy: float) -> "IpoptSettings":
@@ -112,7 +107,7 @@ class IpoptSettings:
         the discretisation error buys nothing (measured: 878 IPOPT iterations at tol 1e-8
         against 105 at 1e-6 for the same answer at a 1e-6 mesh error).
         """
-        _check_pos(accuracy, "accuracy")
+        _check_pos(accuracy, "IpoptSettings.for_accuracy accuracy")
         tol = self.tol if self.tol is not None else min(max(accuracy, 1e-9), 1e-5)
         viol = self.constr_viol_tol if self.constr_viol_tol is not None else min(max(0.01 * accuracy, 1e-10), 1e-8)
         acc = self.acceptable_tol if self.acceptable_tol is not None else 10.0 * tol
@@ -165,25 +160,20 @@ class RefinementSettings:
         Stop after this many passes in a row that do not improve on the best solution.
     """
 
-    tolerance: float = 1e-5
-    max_iterations: int = 10
-    min_nodes: int | None = None
-    max_nodes: int = 14
-    check_nodes: int = 5
-    max_total_nodes: int = 1500
-    pass_max_iter: int = 200
-    max_stalled: int = 2
+    tolerance: float = setting(1e-5, lo=0.0, lo_open=True, doc="target relative state error per segment")
+    max_iterations: int = setting(10, lo=0, integer=True, doc="refinement passes after the first solve")
+    min_nodes: int | None = setting(None, lo=3, integer=True, doc="nodes of a new segment (None: minimum_nodes)")
+    max_nodes: int = setting(14, lo=3, integer=True, doc="most nodes of a segment before it is split")
+    check_nodes: int = setting(5, lo=1, integer=True, doc="extra nodes of the error estimate")
+    max_total_nodes: int = setting(1500, lo=4, integer=True, doc="no pass beyond this many nodes")
+    pass_max_iter: int = setting(200, lo=1, integer=True, doc="IPOPT iteration limit of a refinement pass")
+    max_stalled: int = setting(2, lo=1, integer=True, doc="passes in a row without improvement")
 
     def __post_init__(self) -> None:
-        _check_pos(self.tolerance, "RefinementSettings.tolerance")
-        _check_int(self.max_iterations, "RefinementSettings.max_iterations", 0)
-        if self.min_nodes is not None:
-            _check_int(self.min_nodes, "RefinementSettings.min_nodes", 3)
-        _check_int(self.max_nodes, "RefinementSettings.max_nodes", self.min_nodes or 3)
-        _check_int(self.check_nodes, "RefinementSettings.check_nodes", 1)
-        _check_int(self.max_total_nodes, "RefinementSettings.max_total_nodes", 4)
-        _check_int(self.pass_max_iter, "RefinementSettings.pass_max_iter", 1)
-        _check_int(self.max_stalled, "RefinementSettings.max_stalled", 1)
+        check_fields(self, "RefinementSettings")
+        if self.min_nodes is not None and self.max_nodes < self.min_nodes:
+            raise SettingsError(f"RefinementSettings.max_nodes = {self.max_nodes!r}: must be >= min_nodes "
+                                f"({self.min_nodes})")
 
 
 def settings_from_mapping(cls, values: Mapping[str, Any] | None):
@@ -200,5 +190,5 @@ def settings_from_mapping(cls, values: Mapping[str, Any] | None):
     valid = [f.name for f in dataclasses.fields(cls)]
     unknown = sorted(set(values) - set(valid))
     if unknown:
-        raise ValueError(f"unknown {cls.__name__} keys {unknown}; valid keys are {valid}")
+        raise SettingsError(f"unknown {cls.__name__} keys {unknown}; valid keys are {valid}")
     return cls(**values)

@@ -6,8 +6,10 @@ import math
 
 import pytest
 
-from saccon_fdm.manoeuvres import LIBRARY, ManoeuvreSpec, get_spec, names
+from saccon_fdm.manoeuvres import LIBRARY, ManoeuvreSpec, PlanSettings, get_spec, names
+from saccon_fdm.manoeuvres.check import CheckSettings
 from saccon_fdm.manoeuvres.problem import build_problem
+from saccon_fdm.manoeuvres.spec import RateLimits
 from saccon_fdm.tables.io import load_tables
 
 
@@ -61,3 +63,19 @@ def test_relative_bounds_are_about_the_trim(tables):
     assert alpha.lower == pytest.approx(a0 - math.radians(4.0)) and alpha.upper == pytest.approx(a0 + math.radians(4.0))
     h = problem.phase.states[2]
     assert h.final == pytest.approx((problem.initial_state[2] - 295.0,) * 2)
+
+
+@pytest.mark.parametrize("build, message", [
+    (lambda: PlanSettings(refine_target=0.0), r"PlanSettings.refine_target = 0.0: must be > 0.0 \(allowed \(0, 1\]\)"),
+    (lambda: PlanSettings(max_iter=0), r"PlanSettings.max_iter = 0: must be >= 1"),
+    (lambda: PlanSettings(polish="yes"), r"PlanSettings.polish = 'yes': must be True or False"),
+    (lambda: PlanSettings(aero_method="cubic"), r"PlanSettings.aero_method = 'cubic': allowed values are \['bspline'"),
+    (lambda: CheckSettings(dt=1.0), r"CheckSettings.dt = 1.0: must be <= 0.05"),
+    (lambda: RateLimits(tv_deg_s=0.0), r"RateLimits.tv_deg_s = 0.0: must be > 0.0"),
+    (lambda: ManoeuvreSpec(name="x", description="", speed_mps=5.0), r"ManoeuvreSpec.speed_mps = 5.0: must be >= 10"),
+    (lambda: ManoeuvreSpec(name="x", description="", segments=2.5),
+     r"ManoeuvreSpec.segments = 2.5: must be an integer"),
+])
+def test_bad_settings_name_the_field_the_value_and_what_is_allowed(build, message):
+    with pytest.raises(ValueError, match=message):
+        build()

@@ -21,13 +21,15 @@ from saccon_fdm.optimal import (
 
 
 @pytest.mark.parametrize("kwargs, message", [
-    ({"max_iter": -1}, r"IpoptSettings.max_iter=-1 must be an integer >= 0"),
-    ({"tol": 0.0}, r"IpoptSettings.tol=0.0 must be a finite number > 0"),
-    ({"linear_solver": "umfpack"}, r"linear_solver='umfpack' is not allowed; choose one of \['mumps'"),
-    ({"hessian": "bfgs"}, r"hessian='bfgs' is not allowed; choose one of \['exact', 'limited-memory'\]"),
-    ({"symbolic": "sx"}, r"symbolic='sx' is not allowed"),
-    ({"print_level": 13}, r"print_level=13 must be an integer 0..12"),
-    ({"expand": "yes"}, r"expand='yes' must be True or False"),
+    ({"max_iter": -1}, r"IpoptSettings.max_iter = -1: must be >= 0"),
+    ({"tol": 0.0}, r"IpoptSettings.tol = 0.0: must be > 0"),
+    ({"linear_solver": "umfpack"}, r"IpoptSettings.linear_solver = 'umfpack': allowed values are \['mumps'"),
+    ({"hessian": "bfgs"}, r"IpoptSettings.hessian = 'bfgs': allowed values are \['exact', 'limited-memory'\]"),
+    ({"symbolic": "sx"}, r"IpoptSettings.symbolic = 'sx': allowed values are \['SX', 'MX'\]"),
+    ({"print_level": 13}, r"IpoptSettings.print_level = 13: must be <= 12 \(allowed \[0, 12\]\)"),
+    ({"expand": "yes"}, r"IpoptSettings.expand = 'yes': must be True or False"),
+    ({"max_iter": 2.5}, r"IpoptSettings.max_iter = 2.5: must be an integer"),
+    ({"extra": ["tol"]}, r"IpoptSettings.extra = \['tol'\]: must map IPOPT option names to values"),
 ])
 def test_bad_ipopt_settings(kwargs, message):
     with pytest.raises(ValueError, match=message):
@@ -57,7 +59,7 @@ def test_bad_grid(kwargs, message):
 
 
 def test_bad_refinement_settings():
-    with pytest.raises(ValueError, match=r"RefinementSettings.max_nodes=3 must be an integer >= 4"):
+    with pytest.raises(ValueError, match=r"RefinementSettings.max_nodes = 3: must be >= min_nodes \(4\)"):
         RefinementSettings(min_nodes=4, max_nodes=3)
 
 
