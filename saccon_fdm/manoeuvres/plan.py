@@ -18,18 +18,19 @@ re-solved from the interpolated solution.  Without it a plan can be optimal at i
 fail the check between them (the lazy eights on 4 x 8 nodes: 0.75 deg and 1.7 deg/s between the
 nodes in our own EOM, as in JSBSim).
 
-``PlanSettings.polish`` re-solves on the exact (linear, JSBSim-identical) interpolants from the
-smooth B-spline solution on its refined grid, so that the plan and JSBSim fly the same
-aerodynamics. It is one IPOPT run warm-started with the B-spline multipliers and capped at
-``polish_max_iter`` (150) iterations, then, if that does not reach 'optimal' or 'feasible' and
-``polish_restart`` is on (default), one cold start from the same point with ``max_iter`` (1500)
-iterations. On the kinks of the linear tables IPOPT either converges (trim: 3 iterations) or
-wanders whatever the limit (immelmann, turn-90, the lazy eights and, measured on 2 shared
-cores, the pull-up: the cold restart burns its 1500 iterations, most of the planning time,
-turn-90: 43 s of 53 s; see docs/optimal.md). ``polish_restart=False`` (CLI
-``--no-polish-restart``) drops the cold restart for those. When the polish does not succeed the
-B-spline solution is kept (``aero_method`` and ``solves`` in the summary say which plan is
-flown; the JSBSim check then also measures the table difference, within its tolerances).
+``PlanSettings.polish`` (off by default; CLI ``--polish``) re-solves on the exact (linear,
+JSBSim-identical) interpolants from the smooth B-spline solution on its refined grid: one IPOPT
+run warm-started with the B-spline multipliers and capped at ``polish_max_iter`` (150)
+iterations, then, if that does not reach 'optimal' or 'feasible' and ``polish_restart`` is on,
+one cold start from the same point with ``max_iter`` (1500) iterations.  It is off because it
+cannot converge on the library's manoeuvres: the linear tables are only C0 (their gradient
+jumps at every breakpoint, 1 deg apart in alpha, beta and delta_ail), and the optimum of a
+manoeuvre holds states on bounds that lie on breakpoints (turn-90: beta on its -5 and +8 deg
+bounds at 9 of 32 nodes), so no point satisfies IPOPT's smooth optimality conditions there and
+the iterates cycle (measured: a period-3 cycle of the dual infeasibility 1.5e-3 -> 13 -> 150
+with the objective fixed to 6 digits, 0.16 % below the B-spline plan's) until the iteration
+limit (docs/optimal.md).  The B-spline plan is flown; the JSBSim check measures the table
+difference within its tolerances.  Trim, which has no active bound, polishes in 3 iterations.
 
 Refined passes start from the best solution so far, interpolated; a failed pass is retried
 once with IPOPT's monotone barrier, and if that fails too the previous solution is kept, never
@@ -74,7 +75,8 @@ class PlanSettings:
     aero_method : {"bspline", "linear"}
         Interpolant of the first solve.
     polish : bool
-        Re-solve on the linear interpolants from the first solution (see the module docstring).
+        Re-solve on the linear interpolants from the first solution (off: it does not converge on
+        the tables' kinks; see the module docstring).
     max_iter : int
         IPOPT iteration limit of the first solve.
     polish_restart : bool

@@ -5,8 +5,9 @@ Every problem is solved with the default settings only: ``solve_with_refinement(
 (default grid, refinement, tolerances and automatic scaling). Dymos (the ``bench`` extra:
 ``pip install -e .[bench]``) solves the same formulation (:mod:`saccon_fdm.optimal.dymos_side`)
 on a fixed Radau grid. One line per problem: our outcome, objective and relative error against
-the published optimum, wall time (refinement included), nodes and solves; Dymos's objective,
-error, wall time and optimizer. The last line is one JSON object with every figure.
+the published optimum, wall and CPU time (refinement included; CPU from ``time.process_time``,
+the better figure on a shared machine), nodes and solves; Dymos's objective, error, wall and
+CPU time and optimizer. The last line is one JSON object with every figure.
 """
 
 from __future__ import annotations
@@ -119,13 +120,13 @@ QUICK = ("brachistochrone", "double-integrator")
 def run_case(name: str, dymos: bool = True) -> dict:
     """Solve one case with the defaults (and with Dymos); one JSON-ready record."""
     case = CASES[name]
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     res = solve_with_refinement(case.phase())
-    wall = time.perf_counter() - start
+    wall, cpu = time.perf_counter() - start, time.process_time() - cpu
     ours = case.value(res.solution)
     row = {"name": name, "quantity": case.quantity, "published": case.published, "source": case.source,
            "status": res.status, "converged": res.converged, "value": ours,
-           "rel_error": abs(ours - case.published) / abs(case.published), "wall_s": wall,
+           "rel_error": abs(ours - case.published) / abs(case.published), "wall_s": wall, "cpu_s": cpu,
            "nodes": int(res.solution.grid.num_nodes), "segments": int(res.solution.grid.num_segments),
            "solves": len(res.history), "iterations": int(sum(h["iterations"] for h in res.history)),
            "max_error": float(res.history[-1]["max_error"]) if res.history else math.nan}
@@ -133,9 +134,12 @@ def run_case(name: str, dymos: bool = True) -> dict:
         from .dymos_side import dymos_available, solve_with_dymos
 
         if dymos_available():
+            cpu = time.process_time()
             d = solve_with_dymos(case.phase(), case.dymos_objective, case.dymos_segments)
+            cpu = time.process_time() - cpu
             value = case.dymos_value(d["objective"])
-            row["dymos"] = dict(d, value=value, rel_error=abs(value - case.published) / abs(case.published))
+            row["dymos"] = dict(d, value=value, rel_error=abs(value - case.published) / abs(case.published),
+                                cpu_s=cpu)
         else:
             row["dymos"] = None
     return row
@@ -145,8 +149,8 @@ def format_row(r: dict) -> str:
     """One table line."""
     d = r.get("dymos")
     ours = (f"{r['name']:18s} {r['status']:>9s} {'yes' if r['converged'] else 'no':>4s} {r['value']:14.7g} "
-            f"{100 * r['rel_error']:9.4f} {r['wall_s']:8.2f} {r['nodes']:5d} {r['solves']:4d}")
-    theirs = (f" | {d['value']:14.7g} {100 * d['rel_error']:9.4f} {d['wall_s']:8.2f} {d['optimizer']}"
+            f"{100 * r['rel_error']:9.4f} {r['wall_s']:8.2f} {r['cpu_s']:8.2f} {r['nodes']:5d} {r['solves']:4d}")
+    theirs = (f" | {d['value']:14.7g} {100 * d['rel_error']:9.4f} {d['wall_s']:8.2f} {d['cpu_s']:8.2f} {d['optimizer']}"
               f"{'' if d['success'] else ' (failed)'}") if d else " | Dymos not installed (pip install -e .[bench])"
     return ours + theirs
 
@@ -161,7 +165,8 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     names = args.cases or (QUICK if args.quick else list(CASES))
     print(f"{'problem':18s} {'status':>9s} {'conv':>4s} {'ours':>14s} {'err [%]':>9s} {'wall [s]':>8s} "
-          f"{'nodes':>5s} {'runs':>4s} | {'Dymos':>14s} {'err [%]':>9s} {'wall [s]':>8s} optimizer")
+          f"{'cpu [s]':>8s} {'nodes':>5s} {'runs':>4s} | {'Dymos':>14s} {'err [%]':>9s} {'wall [s]':>8s} "
+          f"{'cpu [s]':>8s} optimizer")
     rows = []
     for name in names:
         rows.append(run_case(name, dymos=not args.no_dymos))

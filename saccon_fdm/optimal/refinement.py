@@ -340,6 +340,7 @@ def solve_with_refinement(phase: Phase, transcription: LGLTranscription | None =
         if not sol.success:
             return RefinementResult(sol, False, history, time.perf_counter() - start)
     best = current = (sol, history[-1]["errors"])
+    lowest = float(np.max(current[1]))
     stalled = 0
     for _ in range(settings.max_iterations):
         csol, cerr = current
@@ -349,19 +350,26 @@ def solve_with_refinement(phase: Phase, transcription: LGLTranscription | None =
         if finer.num_nodes > settings.max_total_nodes:
             _LOG.info("refinement: the next grid (%d nodes) exceeds max_total_nodes; stopping", finer.num_nodes)
             break
-        sol = run(finer, best[0], "pass")
+        # the more accurate of the best and the latest solution (a pass stopped 'feasible' at its
+        # iteration cap can be the more accurate trajectory to refine from)
+        start_from = csol if cerr.max() < best[1].max() else best[0]
+        sol = run(finer, start_from, "pass")
         if not sol.success:
-            sol = run(finer, best[0], "pass-retry")
+            sol = run(finer, start_from, "pass-retry")
         if not sol.success:
             milder = refine_grid(csol.grid, cerr, settings, nmin, p_only=True)
             if milder in (csol.grid, finer):
                 break
-            sol = run(milder, best[0], "fallback")
+            sol = run(milder, start_from, "fallback")
             if not sol.success:
                 break
         current = (sol, history[-1]["errors"])
+        improved = float(np.max(current[1])) < lowest
+        lowest = min(lowest, float(np.max(current[1])))
         if _rank(current) < _rank(best):
             best, stalled = current, 0
+        elif improved:
+            stalled = 0
         else:
             stalled += 1
             if stalled >= settings.max_stalled:
