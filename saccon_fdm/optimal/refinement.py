@@ -22,8 +22,11 @@ Strategy, per segment with e_k > tol (segments within the tolerance are kept):
    value that lies on a bound (altitude 0 at t = 0 with altitude >= 0) is not a contact:
    the boundary condition holds the state there and the trajectory is smooth through it.
 2. *Smooth segment*: it needs P_k = ceil(log(e_k / tol) / log(n_k)) more nodes (Patterson,
-   Hager and Rao 2015, Eq. 27); if n_k + P_k <= max_nodes it is p-refined, else it is split
-   (h) into max(2, ceil((n_k + P_k) / min_nodes)) equal segments of min_nodes nodes.
+   Hager and Rao 2015, Eq. 27); if n_k + P_k <= max_nodes it is p-refined, else it is halved
+   (h), each half with max(min_nodes, ceil((n_k + P_k) / 2)) nodes. (Patterson, Hager and
+   Rao split into ceil((n_k + P_k) / min_nodes) segments of min_nodes nodes; on the shuttle
+   re-entry that replaced a 14-node segment by three of 5 nodes and raised the error estimate
+   from 1.8e-5 to 5.2e-5, where halving keeps the polynomial degree and the error falls.)
 
 Every segment keeps at least :func:`minimum_nodes` nodes: with controls at the LGL nodes a
 segment of n nodes after the first has n nu free control values against nx conditions set
@@ -31,8 +34,9 @@ by the state it inherits at its start, so n nu > nx is needed for freedom (the d
 ``min_nodes = max(4, ceil(nx / nu) + 2)``). Fewer nodes make the NLP overconstrained
 (more equality constraints than free variables).
 
-Driver (:func:`solve_with_refinement`): every pass starts from the best solution so far,
-interpolated onto the new grid, with at most ``pass_max_iter`` IPOPT iterations; a pass that
+Driver (:func:`solve_with_refinement`): every pass starts from the best solution so far, or
+from the latest one where its error estimate is smaller (a pass stopped 'feasible' at its
+iteration cap), interpolated onto the new grid, with at most ``pass_max_iter`` IPOPT iterations; a pass that
 fails is retried once from the same point with IPOPT's monotone barrier (another path to the
 same optimum), and if that fails too the refinement tries the milder p-only grid from the best solution, and
 stops there. (IPOPT's adaptive barrier, the default, ignores ``mu_init``; a monotone barrier
@@ -41,7 +45,8 @@ point on the brachistochrone: 15 against 11, error estimate 4.8e-7 against 2.1e-
 never lost: the result is the best successful
 solution (optimal or at IPOPT's acceptable level before other feasible stops, then the
 smallest error estimate); after
-``max_stalled`` passes without improvement the refinement stops. A first solve that IPOPT
+``max_stalled`` passes in a row that neither rank better nor lower the smallest error estimate
+so far, the refinement stops. A first solve that IPOPT
 proves infeasible or that diverges is reported as 'infeasible' / 'unbounded', never as success.
 
 References
@@ -222,9 +227,8 @@ def refine_grid(grid: LGLGrid, errors: np.ndarray, settings: RefinementSettings,
             breaks.append(b1)
             nodes.append(min(n + extra, nmax) if p_only else n + extra)
         else:
-            parts = max(2, math.ceil((n + extra) / nmin))
-            breaks.extend(np.linspace(b0, b1, parts + 1)[1:].tolist())
-            nodes.extend([nmin] * parts)
+            breaks.extend([0.5 * (b0 + b1), b1])
+            nodes.extend([max(nmin, math.ceil((n + extra) / 2))] * 2)
     breaks[-1] = 1.0
     return LGLGrid(tuple(breaks), tuple(nodes))
 

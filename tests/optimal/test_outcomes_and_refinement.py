@@ -66,8 +66,8 @@ def test_refine_grid_p_then_h():
     grid = LGLGrid.create(2, 6)
     new = refine_grid(grid, np.array([1e-8, 1e-4]), s)  # keep, then p: ceil(log(100)/log(6)) = 3
     assert new.nodes_per_segment == (6, 9) and new.breakpoints == (0.0, 0.5, 1.0)
-    new = refine_grid(grid, np.array([1e-1, 1e-8]), s)  # needs 6 + 7 > 10 nodes: split (h)
-    assert new.nodes_per_segment[:4] == (4, 4, 4, 4) and new.breakpoints[1] == pytest.approx(0.125)
+    new = refine_grid(grid, np.array([1e-1, 1e-8]), s)  # needs 6 + 7 > 10 nodes: halved (h), 7 nodes each
+    assert new.nodes_per_segment == (7, 7, 6) and new.breakpoints == pytest.approx((0.0, 0.25, 0.5, 1.0))
 
 
 def test_refinement_reaches_tolerance_from_a_coarse_grid():
