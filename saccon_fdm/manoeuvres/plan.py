@@ -25,11 +25,12 @@ iterations, then, if that does not reach 'optimal' or 'feasible' and ``polish_re
 one cold start from the same point with ``max_iter`` (1500) iterations.  It is off because it
 cannot converge on the library's manoeuvres: the linear tables are only C0 (their gradient
 jumps at every breakpoint, 1 deg apart in alpha, beta and delta_ail), and the optimum of a
-manoeuvre holds states on bounds that lie on breakpoints (turn-90: beta on its -5 and +8 deg
-bounds at 9 of 32 nodes), so no point satisfies IPOPT's smooth optimality conditions there and
-the iterates cycle (measured: a period-3 cycle of the dual infeasibility 1.5e-3 -> 13 -> 150
-with the objective fixed to 6 digits, 0.16 % below the B-spline plan's) until the iteration
-limit (docs/optimal.md).  The B-spline plan is flown; the JSBSim check measures the table
+manoeuvre sits on such kinks (turn-90: beta on its -5 and +8 deg bounds, which are
+breakpoints, at 9 of 32 nodes; delta_ail within 1e-3 deg of a breakpoint at an interior node).
+There no point satisfies IPOPT's smooth optimality conditions and the iterates cycle
+(measured: a period-3 cycle of the dual infeasibility 1.5e-3 -> 13 -> 150 with the objective
+fixed to 6 digits, 0.16 % below the B-spline plan's, with or without IPOPT's bound relaxation)
+until the iteration limit (docs/optimal.md).  The B-spline plan is flown; the JSBSim check measures the table
 difference within its tolerances.  Trim, which has no active bound, polishes in 3 iterations.
 
 Refined passes start from the best solution so far, interpolated; a failed pass is retried

@@ -129,7 +129,7 @@ def run_case(name: str, dymos: bool = True) -> dict:
            "rel_error": abs(ours - case.published) / abs(case.published), "wall_s": wall, "cpu_s": cpu,
            "nodes": int(res.solution.grid.num_nodes), "segments": int(res.solution.grid.num_segments),
            "solves": len(res.history), "iterations": int(sum(h["iterations"] for h in res.history)),
-           "max_error": float(res.history[-1]["max_error"]) if res.history else math.nan}
+           "max_error": _kept_error(res)}
     if dymos:
         from .dymos_side import dymos_available, solve_with_dymos
 
@@ -145,13 +145,21 @@ def run_case(name: str, dymos: bool = True) -> dict:
     return row
 
 
+def _kept_error(res) -> float:
+    """The error estimate of the kept solution (not of the last pass) [-]."""
+    kept = [h["max_error"] for h in res.history
+            if h["grid"] == res.solution.grid and h["objective"] == res.solution.objective]
+    return float(kept[-1]) if kept else math.nan
+
+
 def format_row(r: dict) -> str:
     """One table line."""
     d = r.get("dymos")
     ours = (f"{r['name']:18s} {r['status']:>9s} {'yes' if r['converged'] else 'no':>4s} {r['value']:14.7g} "
             f"{100 * r['rel_error']:9.4f} {r['wall_s']:8.2f} {r['cpu_s']:8.2f} {r['nodes']:5d} {r['solves']:4d}")
     theirs = (f" | {d['value']:14.7g} {100 * d['rel_error']:9.4f} {d['wall_s']:8.2f} {d['cpu_s']:8.2f} {d['optimizer']}"
-              f"{'' if d['success'] else ' (failed)'}") if d else " | Dymos not installed (pip install -e .[bench])"
+              f"{'' if d['success'] else ' (failed)'}") if d else (
+        " | Dymos not installed (pip install -e .[bench])" if "dymos" in r else " | Dymos skipped (--no-dymos)")
     return ours + theirs
 
 
