@@ -99,3 +99,30 @@ def test_trim_rejects_bad_input(tables, aircraft):
     model = RigidBodyModel(aircraft, TableAero(tables))
     with pytest.raises(ValueError, match="bank_deg"):
         trim_steady(model, 80.0, 305.0, bank_deg=85.0)
+
+
+def test_table_aero_equals_the_table_lookups_inside_and_defers_to_them_outside(tables):
+    """TableAero's compiled path (linear CasADi interpolants inside the envelope) against the
+    tables' own multilinear look-ups at 200 seeded random conditions: equal to 1e-15 (round-off;
+    measured 3e-17); outside the envelope the tables raise, or clamp as JSBSim does.
+    """
+    from saccon_fdm.sources.base import AeroConditions
+    from saccon_fdm.tables.table import EnvelopeError
+
+    rng = np.random.default_rng(7)
+    env = tables.envelope
+    fast = TableAero(tables)
+    for _ in range(200):
+        m = rng.uniform(*env["mach"])
+        a, b, d = (math.radians(rng.uniform(*env[k])) for k in ("alpha_deg", "beta_deg", "delta_ail_deg"))
+        p, q, r = rng.normal(scale=0.05, size=3)
+        got = fast.coefficients(m, a, b, d, p, q, r)
+        ref = tables.coefficients(AeroConditions(mach=m, alpha=a, beta=b, delta_ail=d, p_hat=p, q_hat=q,
+                                                 r_hat=r)).as_dict()
+        assert max(abs(got[k] - float(ref[k][0])) for k in ref) < 1e-15
+    outside = (0.2, math.radians(env["alpha_deg"][1] + 5.0), 0.0, 0.0, 0.0, 0.0, 0.0)
+    with pytest.raises(EnvelopeError):
+        fast.coefficients(*outside)
+    clamped = TableAero(tables, on_outside="clamp").coefficients(*outside)
+    edge = fast.coefficients(0.2, math.radians(env["alpha_deg"][1]), 0.0, 0.0, 0.0, 0.0, 0.0)
+    assert clamped == pytest.approx(edge, abs=1e-12)

@@ -79,3 +79,16 @@ def test_relative_bounds_are_about_the_trim(tables):
 def test_bad_settings_name_the_field_the_value_and_what_is_allowed(build, message):
     with pytest.raises(ValueError, match=message):
         build()
+
+
+def test_the_linear_table_polish_is_opt_in():
+    """The re-solve on the kinked linear tables cycles without converging on every manoeuvre with
+    active bounds (docs/optimal.md), so the plan does not run it unless asked (``--polish``).
+    """
+    from saccon_fdm.cli.main import build_parser
+
+    assert PlanSettings().polish is False
+    parser = build_parser()
+    assert parser.parse_args(["plan", "turn-90"]).polish is None
+    assert parser.parse_args(["plan", "turn-90", "--polish"]).polish is True
+    assert parser.parse_args(["plan", "turn-90", "--no-polish"]).polish is False
