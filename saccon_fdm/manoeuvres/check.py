@@ -70,8 +70,8 @@ class CheckSettings:
         angles_deg, rates_deg_s).
     open_loop_tol : dict, optional
         The same for the open-loop flight over the whole manoeuvre; None reports it without failing
-        on it.  Looser than the segments: a plan on the B-spline tables (kept when the polish on
-        the exact tables does not converge) differs from JSBSim's tables by up to the
+        on it.  Looser than the segments: a plan on the B-spline tables (the default; the polish on
+        the exact tables is opt-in) differs from JSBSim's tables by up to the
         :func:`~saccon_fdm.dynamics.aero.table_difference`, and that error grows over 20 s.
     """
 

@@ -25,7 +25,7 @@ Where the thesis gives a number it is used (SACCON thesis Sec. 6.1-6.5); the res
   up to 20 deg, rates <= 20 deg/s, 65 <= V <= 75 m/s (start trimmed at 70 m/s), minimum time;
   sideslip within the thesis's -5 <= beta <= 8 deg (Sec. 6.4).  Without that bound the
   minimum-time plan skids between the +-14.5 deg envelope margins (11.5 s); with it the turn takes
-  13.2 s and the polish on the linear tables does not converge, so the B-spline plan is kept.
+  13.2 s (the polish on the linear tables, opt-in, does not converge on this one).
 - ``lazy-eight-slow`` / ``-fast`` (Sec. 6.5): heading 0 -> 180 deg, back at the start altitude
   and wings level, with the lazy-eight shape as midpoint constraints (at tf / 2: heading 90 +- 5
   deg and at least 30 m above the start, so the turn climbs and then descends), |p|, |q|, |r| <=
