@@ -18,7 +18,10 @@ from saccon_fdm.manoeuvres.plots import draw_plan
 
 @pytest.fixture(scope="module")
 def trim_plan():
-    return plan("trim")
+    """The trim plan with the (opt-in) polish on the exact linear tables, which converges here (no
+    active bound, no kink at the optimum): the known optimum is checked on JSBSim's own tables.
+    """
+    return plan("trim", settings=PlanSettings(polish=True))
 
 
 def test_trim_manoeuvre_reaches_the_known_optimum(trim_plan):
