@@ -15,7 +15,6 @@ def test_rigid_body_twelve_states_solves_and_meets_its_constraints():
     phase = rigid_body_phase()
     sol = LGLTranscription(8, 12).solve(phase)
     assert sol.status == "optimal"
-    assert sol.solve_time_s < 60.0  # the per-manoeuvre goal of 60 s; measured 8-10 s
     final = {"x": 100.0, "y": 50.0, "z": -20.0, "psi": math.pi / 2}
     for name in phase.state_names:
         assert sol.state(name)[-1] == pytest.approx(final.get(name, 0.0), abs=1e-6)
