@@ -272,8 +272,12 @@ class ImplicitOperator:
                                    s.numerics.low_mach_fix, np, s.mach_cut, s.linear_fix,
                                    None if m.ug is None else m.ug[d]) * A[..., None, None]
             eye = np.eye(NV)
-            JL = 0.5 * (JL + D)
-            JR = 0.5 * (JR - D)
+            # dF/dUL = (A(UL) + |A~|) / 2, dF/dUR = (A(UR) - |A~|) / 2, in place
+            JL += D
+            JL *= 0.5
+            JR -= D
+            JR *= 0.5
+            del D
             if m.vg is not None:
                 JL -= 0.5 * np.asarray(vg)[..., None, None] * eye
                 JR -= 0.5 * np.asarray(vg)[..., None, None] * eye
@@ -294,8 +298,10 @@ class ImplicitOperator:
             # ghost states: chain rule through dU_g/dU_1 (and dU_g/dU_2 where the ghost extrapolates)
             J2L = JL[m2L] @ B2L[m2L]
             J2R = JR[m2R] @ B2R[m2R]
-            JL = np.where(physL[..., None, None], JL @ BL, JL)
-            JR = np.where(physR[..., None, None], JR @ BR, JR)
+            if physL.any():                             # the products only at the physical faces
+                JL[physL] = JL[physL] @ BL[physL]
+            if physR.any():
+                JR[physR] = JR[physR] @ BR[physR]
             c = self.comp
             if len(c) < NV:
                 JL = JL[..., c, :][..., :, c]
@@ -329,6 +335,7 @@ class ImplicitOperator:
         ``refactor_every`` iterations, else a fresh factorisation of A.
         """
         if self._lu is None or self._lu_age >= self.refactor_every:
+            self._lu = None                     # free the old factors first: one set in memory at a time
             self._lu = self._factorise(A)
             self._lu_age = 0
         self._lu_age += 1
@@ -420,6 +427,7 @@ class ImplicitOperator:
                 if not (rel <= self.reuse_tol):
                     x = None
             if x is None:
+                self._lu = None                 # free the old factors first: one set in memory at a time
                 self._lu = self._factorise(A)
                 self._lu_age = 1
                 x = self._lu.solve(b)

@@ -33,6 +33,7 @@ import numpy as np
 from ..forces import Reference, coefficients
 from ..settings import SolverSettings
 from .implicit import ImplicitOperator
+from .threads import blas_threads
 
 log = logging.getLogger(__name__)
 
@@ -126,7 +127,7 @@ class SteadySolver:
         self.top = None
         if system.turb is not None:
             from ..turbulence.implicit import TurbulenceImplicit
-            self.top = TurbulenceImplicit(system, self.op.gpad)
+            self.top = TurbulenceImplicit(system, self.op.gpad, refactor_every=control.refactor_every)
         self._tplanes = None
         self.W = None
         self.history = History()
@@ -169,9 +170,14 @@ class SteadySolver:
 
         With a turbulence model the step is loosely coupled: the mean flow with the
         eddy viscosity frozen, then the turbulence equations with the mean flow frozen
-        (:mod:`cfd.turbulence.implicit`), from the same residual.
+        (:mod:`cfd.turbulence.implicit`), from the same residual.  Reused factors: when
+        the mean flow's are absent (``op._lu is None``, as at the start, after a restart
+        or a dual-time step's reset), the turbulence equations' are renewed too, so a
+        step from a given state does not depend on the history before it.
         """
         s = self.sys
+        if self.top is not None and self.op._lu is None:   # fresh mean-flow factors: fresh turbulence ones too
+            self.top.renew()
         lam = s.to_vector([x[None] for x in s.spectral_radius(self.W)])[:, 0]
         U0 = s.conservative(self.W)
         Rm = Rv[:, :5]
@@ -226,6 +232,7 @@ class SteadySolver:
             b = np.ascontiguousarray(rhs[:, j])
             for attempt in range(2):
                 if fresh or attempt or self._tlu[j] is None:
+                    self._tlu[j] = None         # free the old factors first
                     self._tlu[j] = self._tplanes.factorise(A)
                 x, k, ok = fgmres(lambda v: A @ v, b, self._tlu[j].apply(A), self.ctl.gmres_tol,
                                   self.ctl.gmres_iterations)
@@ -301,10 +308,17 @@ class SteadySolver:
     def run(self, callback=None):
         """Iterate to convergence; ``callback(solver)`` after each iteration may return True to stop.
 
+        The BLAS runs on as many threads as the residual (``Numerics.threads``, default 1;
+        :func:`cfd.solver.threads.blas_threads`).
+
         Returns
         -------
         SteadyResult
         """
+        with blas_threads(getattr(self.sys, "nthreads", 1)):
+            return self._run(callback)
+
+    def _run(self, callback):
         if self.W is None:
             self.initialise()
         c = self.ctl

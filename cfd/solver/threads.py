@@ -5,9 +5,17 @@ disjoint cells, :mod:`cfd.solver.faces`) can run on a few threads with the same 
 the same order for each cell: the residual does not depend on the thread count, bit for bit.
 One process-wide pool per size is shared by every :class:`cfd.solver.system.FlowSystem` and
 :class:`cfd.solver.planes.GroupedLU`.
+
+The BLAS of numpy (OpenBLAS) runs its own threads; :func:`blas_threads` limits them while
+the solver iterates.  On a machine whose cores are shared with other jobs a multithreaded
+level-1/2 BLAS call waits for a time slice on the second core: measured with other jobs
+running on the 2-vCPU development machine, ``np.linalg.norm`` of 57 344 numbers took
+170-880 us with 2 BLAS threads and 17-56 us with one, the Gram-Schmidt products of GMRES
+(21 x 294 000) 43-50 ms against 24 ms.
 """
 from __future__ import annotations
 
+import contextlib
 import itertools
 import os
 import threading
@@ -23,6 +31,15 @@ def default_threads():
         return max(1, len(os.sched_getaffinity(0)))
     except (AttributeError, OSError):
         return os.cpu_count() or 1
+
+
+def blas_threads(n):
+    """Context manager limiting the BLAS threads to ``n`` (threadpoolctl; a no-op without it)."""
+    try:
+        from threadpoolctl import threadpool_limits
+    except ImportError:                  # pragma: no cover - threadpoolctl is a declared dependency
+        return contextlib.nullcontext()
+    return threadpool_limits(limits=max(1, int(n)), user_api="blas")
 
 
 def thread_pool(n):

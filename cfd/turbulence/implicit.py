@@ -13,7 +13,9 @@ convection on the face mass flux of the residual plus the two-point diffusion
 ``D_f (d . S) / |d|^2 (phi_R - phi_L) / Re``.  Boundary ghosts enter the diagonal
 through ``d phi_ghost / d phi_interior`` of the model (walls -1, copies +1, far
 field 0), block interfaces and the C-grid wake cut as off-diagonal couplings.
-Each system is a sparse LU solve (scipy SuperLU).  After the solve the update is
+Each system is solved with a sparse LU (scipy SuperLU, minimum degree on A^T + A with
+diagonal pivoting) that is reused over up to ``refactor_every`` iterations with
+iterative refinement to ``reuse_tol`` (:class:`cfd.numerics.lagged.LaggedLU`).  After the solve the update is
 limited so that ``rho phi`` never falls below ``min_ratio`` times its old value
 (positive k, omega and nu-tilde).
 
@@ -30,9 +32,9 @@ from dataclasses import replace
 
 import numpy as np
 import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 
 from ..grid.block import slab
+from ..numerics.lagged import LaggedLU
 
 
 class TurbulenceImplicit:
@@ -47,13 +49,19 @@ class TurbulenceImplicit:
         :class:`cfd.solver.implicit.ImplicitOperator`.
     min_ratio : float
         Smallest allowed ratio of new to old ``rho phi`` in one step.
+    refactor_every : int
+        Largest number of iterations one factorisation of a variable's system is reused
+        (1: a fresh LU every iteration).
+    reuse_tol : float
+        Relative linear residual to which a solve with reused factors is refined.
     """
 
-    def __init__(self, system, gpad, min_ratio=0.2):
+    def __init__(self, system, gpad, min_ratio=0.2, refactor_every=1, reuse_tol=0.01):
         s = self.sys = system
         self.model = s.turb
         self.min_ratio = min_ratio
         n = self.model.n
+        self.lus = [LaggedLU(refactor_every, reuse_tol) for _ in range(n)]
         cg = [np.zeros((n,) + shp) for shp in s.pad_shapes]     # d phi_g / d phi_i per ghost cell
         for bc in s.bcs:
             cg[bc.patch.block][bc.gi[0]] = self.model.ghost_factor(bc.name)[:, None, None]
@@ -149,18 +157,22 @@ class TurbulenceImplicit:
 
     def solve(self, W, diag, rhs):
         """Updates ``d(rho phi)`` (ncells, n) for right-hand sides ``rhs = -R_turb``
-        (ncells, n): one sparse LU per variable, the other variables frozen (coupling
-        k and omega through their off-diagonal source terms made the iteration diverge
-        on the NACA 0012 at 10 deg).
+        (ncells, n): one sparse LU per variable (lagged, :class:`cfd.numerics.lagged.LaggedLU`),
+        the other variables frozen (coupling k and omega through their off-diagonal source
+        terms made the iteration diverge on the NACA 0012 at 10 deg).
         """
         out = np.empty_like(rhs)
         jac = self.source_jacobian()
         for j in range(rhs.shape[1]):
             A = self.assemble(W, diag, j, jac).tocsc()
-            lu = spla.splu(A, permc_spec="COLAMD")
-            out[:, j] = lu.solve(np.ascontiguousarray(rhs[:, j]))
+            out[:, j] = self.lus[j].solve(A, np.ascontiguousarray(rhs[:, j]))
             self.stats["solves"] += 1
         return out
+
+    def renew(self):
+        """Forget the stored factors (the next solve of each variable factorises afresh)."""
+        for lu in self.lus:
+            lu.renew()
 
     def limit(self, Ut, dUt):
         """Keep ``rho phi`` above ``min_ratio`` times its old value (per cell and variable)."""
