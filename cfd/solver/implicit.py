@@ -435,10 +435,11 @@ class ImplicitOperator:
             return out, "lu"
         if self.planes is not None:
             info = ""
+            Ar = A.tocsr()                  # for the products: CSR is 1.3-1.5x faster than CSC
             for attempt in range(2):
                 fresh = self._lu is None or self._lu_age >= self.refactor_every
                 M = self._preconditioner(A)
-                x, k, ok = fgmres(lambda v: A @ v, b, M.apply(A), self.gmres_tol, self.gmres_iterations)
+                x, k, ok = fgmres(Ar.__matmul__, b, M.apply(Ar), self.gmres_tol, self.gmres_iterations)
                 self.stats["krylov_iterations"] += k
                 if ok or fresh:
                     break

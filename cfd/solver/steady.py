@@ -229,12 +229,13 @@ class SteadySolver:
         fresh = self._tlu_age >= self.ctl.refactor_every
         for j in range(rhs.shape[1]):
             A = self.top.assemble(self.W, diag, j, jac).tocsc()
+            Ar = A.tocsr()                  # for the products (faster than CSC)
             b = np.ascontiguousarray(rhs[:, j])
             for attempt in range(2):
                 if fresh or attempt or self._tlu[j] is None:
                     self._tlu[j] = None         # free the old factors first
                     self._tlu[j] = self._tplanes.factorise(A)
-                x, k, ok = fgmres(lambda v: A @ v, b, self._tlu[j].apply(A), self.ctl.gmres_tol,
+                x, k, ok = fgmres(Ar.__matmul__, b, self._tlu[j].apply(Ar), self.ctl.gmres_tol,
                                   self.ctl.gmres_iterations)
                 if ok or fresh or attempt:
                     break
