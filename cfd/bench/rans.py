@@ -4,12 +4,15 @@ Run ``python -m cfd.bench.rans [--model sst] [--alpha 10] [--grid PATH]``; print
 the iterations, the wall time, whether it converged (residual drop of 5 orders or
 forces steady to 1e-5 over 30 iterations) and the forces, split into pressure and
 friction parts, then one line of JSON (:mod:`cfd.bench.summary`).  ``--residual-drop 1e-8
---force-tolerance 0`` runs to a residual drop of 1e-8 instead.  Goal: SST at alpha 10 deg on
+--force-tolerance 0`` runs to a residual drop of 1e-8 instead; ``--profile N`` prints the N
+functions of largest cumulative CPU time.  Goal: SST at alpha 10 deg on
 225x65 in under 270 s on the 2-core development machine.
 """
 from __future__ import annotations
 
 import argparse
+import cProfile
+import pstats
 import time
 from pathlib import Path
 
@@ -27,15 +30,20 @@ def main(argv=None):
     p.add_argument("--max-iterations", type=int, default=400)
     p.add_argument("--residual-drop", type=float, default=1e-5)
     p.add_argument("--force-tolerance", type=float, default=1e-5, help="0: stop on the residual drop only")
+    p.add_argument("--profile", type=int, default=0, metavar="N",
+                   help="print the N functions of largest cumulative CPU time (cProfile, process time)")
     a = p.parse_args(argv)
     t0 = time.perf_counter()
     sol = naca0012(a.grid, a.model, a.alpha, rans_control(max_iterations=a.max_iterations,
                                                            residual_drop=a.residual_drop,
                                                            force_tolerance=a.force_tolerance))
     t_setup = time.perf_counter() - t0
+    prof = cProfile.Profile(time.process_time) if a.profile else None
     c0 = time.process_time()
-    res = sol.run()
+    res = sol.run() if prof is None else prof.runcall(sol.run)
     cpu = time.process_time() - c0
+    if prof is not None:
+        pstats.Stats(prof).sort_stats("cumulative").print_stats(a.profile)
     f = res.forces
     print(f"NACA 0012 {Path(a.grid).name} {a.model} alpha {a.alpha:g} deg: {res.reason} after {res.iterations} "
           f"iterations, {res.wall_time:.1f} s (+{t_setup:.1f} s setup incl. wall distance), "
