@@ -12,7 +12,8 @@ Run ``python -m cfd.bench`` (or ``python -m cfd.bench.residual``); prints measur
    and evaluating one residual, divided by the number of cells; and the
    implicit operator's storage for the 2D NACA case.
 3. Iterations and wall time to converge the inviscid NACA 0012 at M 0.15,
-   alpha 2 deg, on the TMR 113x33 grid (``--fine`` adds 225x65).
+   alpha 2 deg, on the TMR 113x33 grid (``--fine`` adds 225x65); the last of them is
+   printed last as one line of JSON (:mod:`cfd.bench.summary`).
 """
 from __future__ import annotations
 
@@ -108,7 +109,9 @@ def naca(name="n0012_113-33.p2dfmt"):
     ctl = SteadyControl(max_iterations=300, residual_drop=1e-6, cfl_max=1e4, force_tolerance=1e-4,
                         force_window=20, stop_on="either")
     sol = SteadySolver(s, ctl, Reference(), a, 0.0)
+    c0 = time.process_time()
     r = sol.run()
+    sol.cpu_time = time.process_time() - c0
     return s.ncells, r, sol
 
 
@@ -119,6 +122,7 @@ def main(argv=None):
     p.add_argument("--skip-naca", action="store_true")
     p.add_argument("--threads", default="1,2", help="comma-separated residual thread counts (default 1,2)")
     args = p.parse_args(argv)
+    from .summary import summary, summary_line
     for nt in (int(x) for x in args.threads.split(",")):
         for k, (n, dt, best, rate, mem) in residual_throughput(threads=nt).items():
             print(f"residual ({k:9s}, {nt} thread{'s' if nt > 1 else ''}): {n} cells, {dt * 1e3:.1f} ms per "
@@ -135,6 +139,10 @@ def main(argv=None):
               f"residual drop {sol.residual_drop:.2e}, CL {r.forces['CL']:.5f}, CD {r.forces['CD']:.6f}, "
               f"LU factorisations {sol.op.stats['factorisations']}, Krylov iterations "
               f"{sol.op.stats['krylov_iterations']}, matrix non-zeros {sol.op.nnz}")
+    # the last convergence case as the JSON line (cfd.bench.summary)
+    case = f"naca0012-{Path(name).stem.split('_')[-1]}-euler-alpha2"
+    print(summary_line(summary(case, n, r.iterations, r.wall_time, sol.cpu_time, r.forces, r.converged,
+                               sol.residual_drop)))
     return 0
 
 
