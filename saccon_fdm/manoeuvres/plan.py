@@ -18,18 +18,20 @@ re-solved from the interpolated solution.  Without it a plan can be optimal at i
 fail the check between them (the lazy eights on 4 x 8 nodes: 0.75 deg and 1.7 deg/s between the
 nodes in our own EOM, as in JSBSim).
 
-``PlanSettings.polish`` re-solves on the exact (linear, JSBSim-identical) interpolants from the
-smooth B-spline solution on its refined grid, so that the plan and JSBSim fly the same
-aerodynamics. It is one IPOPT run warm-started with the B-spline multipliers and capped at
-``polish_max_iter`` (150) iterations, then, if that does not reach 'optimal' or 'feasible' and
-``polish_restart`` is on (default), one cold start from the same point with ``max_iter`` (1500)
-iterations. On the kinks of the linear tables IPOPT either converges (trim: 3 iterations) or
-wanders whatever the limit (immelmann, turn-90, the lazy eights and, measured on 2 shared
-cores, the pull-up: the cold restart burns its 1500 iterations, most of the planning time,
-turn-90: 43 s of 53 s; see docs/optimal.md). ``polish_restart=False`` (CLI
-``--no-polish-restart``) drops the cold restart for those. When the polish does not succeed the
-B-spline solution is kept (``aero_method`` and ``solves`` in the summary say which plan is
-flown; the JSBSim check then also measures the table difference, within its tolerances).
+``PlanSettings.polish`` (off by default; CLI ``--polish``) re-solves on the exact (linear,
+JSBSim-identical) interpolants from the smooth B-spline solution on its refined grid: one IPOPT
+run warm-started with the B-spline multipliers and capped at ``polish_max_iter`` (150)
+iterations, then, if that does not reach 'optimal' or 'feasible' and ``polish_restart`` is on,
+one cold start from the same point with ``max_iter`` (1500) iterations.  It is off because it
+cannot converge on the library's manoeuvres: the linear tables are only C0 (their gradient
+jumps at every breakpoint, 1 deg apart in alpha, beta and delta_ail), and the optimum of a
+manoeuvre sits on such kinks (turn-90: beta on its -5 and +8 deg bounds, which are
+breakpoints, at 9 of 32 nodes; delta_ail within 1e-3 deg of a breakpoint at an interior node).
+There no point satisfies IPOPT's smooth optimality conditions and the iterates cycle
+(measured: a period-3 cycle of the dual infeasibility 1.5e-3 -> 13 -> 150 with the objective
+fixed to 6 digits, 0.16 % below the B-spline plan's, with or without IPOPT's bound relaxation)
+until the iteration limit (docs/optimal.md).  The B-spline plan is flown; the JSBSim check measures the table
+difference within its tolerances.  Trim, which has no active bound, polishes in 3 iterations.
 
 Refined passes start from the best solution so far, interpolated; a failed pass is retried
 once with IPOPT's monotone barrier, and if that fails too the previous solution is kept, never
@@ -51,11 +53,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from cfd.fields import check_fields, setting
 from saccon_fdm.manoeuvres.accuracy import SEGMENT_TOLERANCES, discretisation_errors, normalised_errors
 from saccon_fdm.manoeuvres.library import get_spec
 from saccon_fdm.manoeuvres.problem import ManoeuvreProblem, build_problem
 from saccon_fdm.manoeuvres.spec import ManoeuvreSpec
 from saccon_fdm.optimal import IpoptSettings, LGLGrid, LGLTranscription, Solution
+from saccon_fdm.optimal.settings import check_flags
 from saccon_fdm.tables.model import AeroTableModel
 
 __all__ = ["PlanSettings", "ManoeuvrePlan", "plan"]
@@ -72,7 +76,8 @@ class PlanSettings:
     aero_method : {"bspline", "linear"}
         Interpolant of the first solve.
     polish : bool
-        Re-solve on the linear interpolants from the first solution (see the module docstring).
+        Re-solve on the linear interpolants from the first solution (off: it does not converge on
+        the tables' kinks; see the module docstring).
     max_iter : int
         IPOPT iteration limit of the first solve.
     polish_restart : bool
@@ -94,32 +99,20 @@ class PlanSettings:
         No split beyond this many segments.
     """
 
-    aero_method: str = "bspline"
-    polish: bool = True
-    max_iter: int = 1500
-    polish_max_iter: int = 150
+    aero_method: str = setting("bspline", choices=("bspline", "linear"), doc="interpolant of the first solve")
+    polish: bool = False
+    max_iter: int = setting(1500, lo=1, integer=True, doc="IPOPT iteration limit of the first solve")
+    polish_max_iter: int = setting(150, lo=1, integer=True, doc="IPOPT iteration limit of the polish")
     polish_restart: bool = True
-    tol: float = 1e-7
+    tol: float = setting(1e-7, lo=0.0, hi=1e-2, lo_open=True, hi_open=True, doc="IPOPT tolerance")
     refine: bool = True
-    refine_target: float = 0.4
-    max_refinements: int = 4
-    max_segments: int = 48
+    refine_target: float = setting(0.4, lo=0.0, hi=1.0, lo_open=True, doc="error target / check tolerance")
+    max_refinements: int = setting(4, lo=0, integer=True, doc="refinement passes per stage")
+    max_segments: int = setting(48, lo=1, integer=True, doc="no split beyond this many segments")
 
     def __post_init__(self) -> None:
-        if self.aero_method not in ("bspline", "linear"):
-            raise ValueError(f"PlanSettings.aero_method = {self.aero_method!r}: allowed ['bspline', 'linear']")
-        if isinstance(self.max_iter, bool) or not isinstance(self.max_iter, int) or self.max_iter < 1:
-            raise ValueError(f"PlanSettings.max_iter = {self.max_iter!r}: must be an integer >= 1")
-        if not 0.0 < self.tol < 1e-2:
-            raise ValueError(f"PlanSettings.tol = {self.tol!r}: allowed (0, 1e-2)")
-        if not 0.0 < self.refine_target <= 1.0:
-            raise ValueError(f"PlanSettings.refine_target = {self.refine_target!r}: allowed (0, 1]")
-        if not isinstance(self.polish_restart, bool):
-            raise ValueError(f"PlanSettings.polish_restart = {self.polish_restart!r}: must be True or False")
-        for name, low in (("polish_max_iter", 1), ("max_refinements", 0), ("max_segments", 1)):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < low:
-                raise ValueError(f"PlanSettings.{name} = {v!r}: must be an integer >= {low}")
+        check_fields(self, "PlanSettings")
+        check_flags(self, "PlanSettings")
 
 
 @dataclass(frozen=True)
