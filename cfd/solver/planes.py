@@ -53,8 +53,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.csgraph as csgraph
-import scipy.sparse.linalg as spla
 
+from ..numerics.lagged import factorise_symmetric as factorise
 from .faces import slab
 from .threads import thread_pool
 
@@ -111,16 +111,6 @@ def line_ids(system, gpad, axis=2):
     """
     _check_axis(axis)
     return _components(system, gpad, [axis])
-
-
-def factorise(A):
-    """Sparse LU of a structurally symmetric matrix: minimum degree on A^T + A with
-    diagonal pivoting (fill of a 2D problem), the partial-pivoting path as fallback.
-    """
-    try:
-        return spla.splu(A, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
-    except RuntimeError:
-        return spla.splu(A, permc_spec="COLAMD")
 
 
 class PlaneRestriction:
