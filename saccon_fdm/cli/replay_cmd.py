@@ -33,7 +33,8 @@ def add_parser(sub) -> None:
     p.add_argument("--end", type=float, default=0.0, help="last plan time replayed [s] (0: the plan's end)")
     p.add_argument("--max-attitude-step", type=float, default=1.0, help="largest attitude change per step [deg]")
     p.add_argument("--min-steps", type=int, default=1, help="at least this many physical steps")
-    p.add_argument("--inner-iterations", type=int, default=10, help="inner iterations per step (cap)")
+    p.add_argument("--inner-iterations", type=int, default=None,
+                   help="inner iterations per step (cap; default that of the unsteady settings)")
     p.add_argument("--steady-iterations", type=int, default=400, help="cap of the steady start")
     p.add_argument("--checkpoint-every", type=int, default=5, help="steps between checkpoints")
     p.add_argument("--reynolds", type=float, default=1.6e6, help="Reynolds number on c_ref (the tables')")
@@ -96,7 +97,8 @@ def _replay(args) -> int:
     tables = load_tables(args.tables)
     s = ReplaySettings(name=args.name, level=args.level, kinematics=args.kinematics, span=args.span,
                        start_s=args.start, end_s=args.end, max_attitude_step_deg=args.max_attitude_step,
-                       min_steps=args.min_steps, inner_iterations=args.inner_iterations,
+                       min_steps=args.min_steps,
+                       **({} if args.inner_iterations is None else {"inner_iterations": args.inner_iterations}),
                        steady_iterations=args.steady_iterations, checkpoint_every=args.checkpoint_every,
                        reynolds=args.reynolds, freeze_at_s=args.freeze_at, settle_s=args.settle,
                        snapshots_s=tuple(sorted(set(args.snapshot) | set(args.steady_at))))

@@ -30,6 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
+from cfd.fields import SettingsError, check_fields, setting
+from cfd.motion.settings import InnerIterationSettings
 from saccon_fdm.replay.kinematics import KINEMATICS, relative_wind, replay_motion, time_step
 from saccon_fdm.replay.plan_input import read_plan, symmetry
 from saccon_fdm.replay.scale import ModelScale
@@ -44,8 +46,12 @@ REPLAY_COLUMNS = ("step", "tau", "t_s", "V_ratio", "alpha_deg", "beta_deg", "p_h
 
 
 @dataclass(frozen=True)
-class ReplaySettings:
+class ReplaySettings(InnerIterationSettings):
     """One replay (validated on construction; times are full-scale seconds).
+
+    The inner (pseudo-time) iteration of each physical step takes the fields and defaults of
+    :class:`cfd.motion.settings.InnerIterationSettings`, as the ``[unsteady]`` section and the
+    forced oscillations do.
 
     Parameters
     ----------
@@ -62,8 +68,6 @@ class ReplaySettings:
         Largest attitude change per physical step (thesis: 1 deg).
     min_steps : int
         At least this many steps over the interval.
-    inner_iterations, inner_residual_drop, inner_force_tolerance, inner_cfl
-        Inner (pseudo-time) iteration of each step (:class:`cfd.solver.dual_time.UnsteadyControl`).
     steady_iterations : int
         Cap of the steady start.
     checkpoint_every : int
@@ -82,46 +86,28 @@ class ReplaySettings:
 
     name: str = "pull-up"
     level: str = "coarse"
-    kinematics: str = "full"
-    span: str = "auto"
-    start_s: float = 0.0
-    end_s: float = 0.0
-    max_attitude_step_deg: float = 1.0
-    min_steps: int = 1
-    inner_iterations: int = 10
-    inner_residual_drop: float = 1e-3
-    inner_force_tolerance: float = 1e-5
-    inner_cfl: float = 1000.0
-    steady_iterations: int = 400
-    checkpoint_every: int = 5
-    reynolds: float = 1.6e6
+    kinematics: str = setting("full", choices=tuple(KINEMATICS))
+    span: str = setting("auto", choices=("auto", "half", "full"))
+    start_s: float = setting(0.0, lo=0.0, doc="start of the replayed interval [s]")
+    end_s: float = setting(0.0, lo=0.0, doc="end of the replayed interval [s]; 0 = the plan's end")
+    max_attitude_step_deg: float = setting(1.0, lo=0.0, lo_open=True, doc="attitude change per step [deg]")
+    min_steps: int = setting(1, lo=1, integer=True)
+    steady_iterations: int = setting(400, lo=0, integer=True, doc="cap of the steady start")
+    checkpoint_every: int = setting(5, lo=1, integer=True)
+    reynolds: float = setting(1.6e6, lo=0.0, lo_open=True)
     model: str = "bsl"
-    freeze_at_s: float | None = None
-    settle_s: float = 1.0
+    freeze_at_s: float | None = setting(None, lo=0.0, doc="None: no freeze run")
+    settle_s: float = setting(1.0, lo=0.0, doc="time after the freeze [s]")
     snapshots_s: tuple = field(default_factory=tuple)
 
     def __post_init__(self):
-        if self.kinematics not in KINEMATICS:
-            raise ValueError(f"kinematics = {self.kinematics!r}: allowed values are {list(KINEMATICS)}")
-        if self.span not in ("auto", "half", "full"):
-            raise ValueError(f"span = {self.span!r}: allowed values are ['auto', 'full', 'half']")
-        for name, lo in (("start_s", 0.0), ("end_s", 0.0), ("settle_s", 0.0)):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < lo:
-                raise ValueError(f"{name} = {v!r}: must be a number >= {lo}")
+        check_fields(self, "ReplaySettings")
         if self.end_s and self.end_s <= self.start_s:
-            raise ValueError(f"end_s = {self.end_s!r}: must be > start_s = {self.start_s!r} (or 0: the plan's end)")
-        for name in ("max_attitude_step_deg", "inner_residual_drop", "inner_cfl", "reynolds"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0:
-                raise ValueError(f"{name} = {v!r}: must be a number > 0")
-        for name, lo in (("min_steps", 1), ("inner_iterations", 1), ("steady_iterations", 0),
-                         ("checkpoint_every", 1)):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < lo:
-                raise ValueError(f"{name} = {v!r}: must be an integer >= {lo}")
+            raise SettingsError(f"ReplaySettings.end_s = {self.end_s!r}: must be > start_s = {self.start_s!r} "
+                                "(or 0: the plan's end)")
         if self.freeze_at_s is not None and not self.freeze_at_s >= self.start_s:
-            raise ValueError(f"freeze_at_s = {self.freeze_at_s!r}: must be >= start_s = {self.start_s!r}")
+            raise SettingsError(f"ReplaySettings.freeze_at_s = {self.freeze_at_s!r}: must be >= start_s = "
+                                f"{self.start_s!r}")
 
 
 @dataclass
@@ -223,6 +209,7 @@ def build_solver(replay: Replay):
     from cfd.forces import Reference
     from cfd.motion.grid import MovingGrid
     from cfd.solver.dual_time import DualTimeSolver, UnsteadyControl
+    from saccon_fdm.oscillation.run import inner_control
     from saccon_fdm.rans.case import saccon_control, saccon_solver
     from saccon_fdm.replay.deflection import AileronDeformation
 
@@ -234,10 +221,8 @@ def build_solver(replay: Replay):
     ail = np.array([replay.delta_ail(t) for t in np.linspace(0.0, replay.dt * replay.steps, 50)])
     deform = None if replay.span == "half" or not np.any(ail != 0.0) else \
         AileronDeformation(steady.grid, replay.delta_ail)
-    ctl = UnsteadyControl(dt=replay.dt, steps=replay.steps, inner_iterations=s.inner_iterations,
-                          inner_residual_drop=s.inner_residual_drop, inner_force_tolerance=s.inner_force_tolerance,
-                          inner_cfl=s.inner_cfl)
-    inner = saccon_control(local_cfl=False, freeze_limiter_after=0)
+    ctl = UnsteadyControl.from_settings(s, replay.dt, replay.steps)
+    inner = inner_control()
     solver = DualTimeSolver(steady.sys, ctl, ref, 0.0, 0.0, MovingGrid(steady.grid.grid, replay.motion, deform),
                             inner)
     replay.steady, replay.solver = steady, solver
