@@ -84,6 +84,7 @@ def _classes():
     from saccon_fdm.campaign.executors import ExecutorSettings
     from saccon_fdm.campaign.runner import CampaignSettings
     from saccon_fdm.conventions.reference import ReferenceGeometry
+    from saccon_fdm.export.daveml.shots import ShotSettings
     from saccon_fdm.geometry.parameters import (
         AileronParameters,
         LeadingEdgeParameters,
@@ -94,7 +95,9 @@ def _classes():
     from saccon_fdm.lowfi.settings import VLMSettings
     from saccon_fdm.rans.case import RansSettings
     from saccon_fdm.rans.source import RansSourceSettings
+    from saccon_fdm.replay.scale import ModelScale
     from saccon_fdm.surrogate.adaptive import AdaptiveSettings
+    from saccon_fdm.surrogate.fused_campaign import FusedSettings
     from saccon_fdm.surrogate.kriging import KrigingSettings
     from saccon_fdm.surrogate.store_tables import StoreTableSettings
     from saccon_fdm.tables.build import TableBreakpoints
@@ -130,7 +133,33 @@ def _classes():
         (RansSourceSettings, {}, "max_iterations", 0),
         (RansSourceSettings, {}, "threads", -1),
         (StoreTableSettings, {}, "min_samples", 2),
+        (ShotSettings, {}, "n_random", -1),
+        (ShotSettings, {}, "rel_tol", 0.0),
+        (ShotSettings, {}, "rate_max_rad_s", 2.5),
+        (ModelScale, {"v0": 80.0}, "v0", 0.0),
+        (ModelScale, {"v0": 80.0}, "reynolds", 1e3),
+        (FusedSettings, {}, "holdout", -1),
+        (FusedSettings, {}, "batch_size", 0),
+        (FusedSettings, {}, "n_candidates", 0),
     ]
+
+
+def _choice_classes():
+    from saccon_fdm.report import ReportSettings
+
+    return [
+        (ReportSettings, {}, "config", "xle"),
+    ]
+
+
+@pytest.mark.parametrize("cls, base, name, bad", _choice_classes(), ids=lambda v: getattr(v, "__name__", None))
+def test_saccon_settings_reject_values_outside_their_choices(cls, base, name, bad):
+    """A choice field is declared with its choices, and a bad value names class, field, value and the choices."""
+    declared = {f.name: f.metadata for f in dataclasses.fields(cls)}
+    assert declared[name].get("choices")
+    cls(**base)                                      # the defaults are valid
+    with pytest.raises(SettingsError, match=rf"{cls.__name__}\.{name} = {bad!r}: allowed values are"):
+        cls(**{**base, name: bad})
 
 
 @pytest.mark.parametrize("cls, base, name, bad", _classes(), ids=lambda v: getattr(v, "__name__", None))

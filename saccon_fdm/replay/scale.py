@@ -25,9 +25,9 @@ of the replay input file) and Sec. 5.4; thesis Eq. 5.1 (reduced rates).
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
+from cfd.fields import check_fields, setting
 from saccon_fdm.conventions.atmosphere import speed_of_sound
 from saccon_fdm.conventions.reference import FULL_SCALE, MODEL_SCALE
 
@@ -50,17 +50,13 @@ class ModelScale:
         Model over full-scale length [-] (default c_model / c_full).
     """
 
-    v0: float
-    h0: float = 0.0
-    reynolds: float = 1.6e6
-    length_ratio: float = MODEL_SCALE.chord / FULL_SCALE.chord
+    v0: float = setting(lo=1.0, hi=400.0, doc="full-scale airspeed of the initial state [m/s]")
+    h0: float = setting(0.0, lo=-500.0, hi=11000.0, doc="altitude of the initial state [m]")
+    reynolds: float = setting(1.6e6, lo=1e4, hi=1e9, doc="on the model c_ref")
+    length_ratio: float = setting(MODEL_SCALE.chord / FULL_SCALE.chord, lo=1e-3, hi=1e3, doc="model over full scale")
 
     def __post_init__(self):
-        for name, lo, hi in (("v0", 1.0, 400.0), ("h0", -500.0, 11000.0), ("reynolds", 1e4, 1e9),
-                             ("length_ratio", 1e-3, 1e3)):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or not lo <= v <= hi:
-                raise ValueError(f"ModelScale.{name} = {v!r}: must be a number in [{lo:g}, {hi:g}]")
+        check_fields(self, "ModelScale")
 
     @property
     def mach(self) -> float:

@@ -16,6 +16,8 @@ import logging
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from cfd.fields import check_fields, setting
+
 __all__ = ["ReportSettings", "write_report"]
 
 log = logging.getLogger(__name__)
@@ -58,12 +60,11 @@ class ReportSettings:
     polar: Path | None = None
     samples: Path | None = None
     root: Path | None = None
-    config: str = "sle"
+    config: str = setting("sle", choices=("sle", "rle"), doc="configuration")
     trim_reference: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        if self.config not in ("sle", "rle"):
-            raise ValueError(f"ReportSettings.config = {self.config!r}: allowed 'sle', 'rle'")
+        check_fields(self, "ReportSettings")
         for name in ("demo", "tables", "polar", "samples", "root"):
             p = getattr(self, name)
             if p is not None and not Path(p).exists():

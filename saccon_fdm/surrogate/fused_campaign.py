@@ -41,6 +41,7 @@ from typing import Callable
 import numpy as np
 from scipy.stats import qmc
 
+from cfd.fields import SettingsError, check_fields, setting
 from saccon_fdm.campaign.runner import CampaignSettings, run_campaign
 from saccon_fdm.sources.base import COEFFICIENTS, AeroSource
 from saccon_fdm.store.sqlite_store import SampleStore
@@ -85,12 +86,12 @@ class FusedSettings:
     """
 
     budget: dict = field(default_factory=lambda: {"baseline": 80, "control": 25})
-    holdout: int = 4
+    holdout: int = setting(4, lo=0, integer=True, doc="hold-out high-fidelity samples per space")
     low_grid: tuple = (3, 19, 7)
-    batch_size: int = 2
+    batch_size: int = setting(2, lo=1, integer=True, doc="high-fidelity samples per round")
     criterion: str = "mse+ei"
     ei_weight: float = 0.5
-    n_candidates: int = 512
+    n_candidates: int = setting(512, lo=1, integer=True, doc="Sobol candidates per space")
     min_distance: float = 0.05
     kriging: KrigingSettings = field(default_factory=KrigingSettings)
     seed: int = 0
@@ -98,17 +99,13 @@ class FusedSettings:
     def __post_init__(self) -> None:
         unknown = sorted(set(self.budget) - {s.name for s in SPACES})
         if unknown or not self.budget:
-            raise ValueError(f"FusedSettings.budget = {self.budget!r}: keys must be among ['baseline', 'control']")
+            raise SettingsError(f"FusedSettings.budget = {self.budget!r}: keys must be among ['baseline', 'control']")
         for k, v in self.budget.items():
             if isinstance(v, bool) or not isinstance(v, int) or v < 3:
-                raise ValueError(f"FusedSettings.budget[{k!r}] = {v!r}: must be an integer >= 3")
-        for name in ("holdout", "batch_size", "n_candidates"):
-            v = getattr(self, name)
-            if isinstance(v, bool) or not isinstance(v, int) or v < (0 if name == "holdout" else 1):
-                raise ValueError(f"FusedSettings.{name} = {v!r}: must be a non-negative integer"
-                                 if name == "holdout" else f"FusedSettings.{name} = {v!r}: must be a positive integer")
+                raise SettingsError(f"FusedSettings.budget[{k!r}] = {v!r}: must be an integer >= 3")
+        check_fields(self, "FusedSettings")
         if len(self.low_grid) != 3 or any(int(n) != n or n < 2 for n in self.low_grid):
-            raise ValueError(f"FusedSettings.low_grid = {self.low_grid!r}: three integers >= 2")
+            raise SettingsError(f"FusedSettings.low_grid = {self.low_grid!r}: three integers >= 2")
 
     def as_dict(self) -> dict:
         """The settings as a JSON-ready dict (Kriging settings included)."""

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cfd.fields import check_fields, setting
 from saccon_fdm.conventions.reference import ReferenceGeometry
 from saccon_fdm.sources.base import COEFFICIENTS, AeroConditions
 from saccon_fdm.tables.model import AeroTableModel
@@ -41,18 +42,13 @@ class ShotSettings:
         Tolerance relative to each output's scale [-].
     """
 
-    n_random: int = 12
+    n_random: int = setting(12, lo=0, integer=True, doc="seeded random states between breakpoints")
     seed: int = 2026
-    rate_max_rad_s: float = 0.4
-    rel_tol: float = 1e-9
+    rate_max_rad_s: float = setting(0.4, lo=0.0, hi=2.0, doc="largest body rate of the random states [rad/s]")
+    rel_tol: float = setting(1e-9, lo=0.0, hi=1e-2, lo_open=True, hi_open=True, doc="relative to each output's scale")
 
     def __post_init__(self) -> None:
-        if self.n_random < 0:
-            raise ValueError(f"ShotSettings.n_random = {self.n_random}: must be >= 0")
-        if not 0.0 < self.rel_tol < 1e-2:
-            raise ValueError(f"ShotSettings.rel_tol = {self.rel_tol}: must lie in (0, 1e-2)")
-        if not 0.0 <= self.rate_max_rad_s <= 2.0:
-            raise ValueError(f"ShotSettings.rate_max_rad_s = {self.rate_max_rad_s}: must lie in [0, 2] rad/s")
+        check_fields(self, "ShotSettings")
 
 
 @dataclass(frozen=True)
