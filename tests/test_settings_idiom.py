@@ -170,3 +170,43 @@ def test_saccon_settings_reject_out_of_range_values(cls, base, name, bad):
     cls(**base)                                      # the defaults are valid
     with pytest.raises(ValueError, match=rf"{cls.__name__}\.{name} = {bad!r}: must be"):
         cls(**{**base, name: bad})
+
+
+def _cross_field_cases():
+    from saccon_fdm.aircraft.fullscale import FullScaleAircraft
+    from saccon_fdm.campaign.executors import ExecutorSettings
+    from saccon_fdm.geometry.parameters import PlanformParameters
+    from saccon_fdm.manoeuvres.spec import ManoeuvreSpec
+    from saccon_fdm.rans.case import RansSettings
+    from saccon_fdm.surrogate.adaptive import AdaptiveSettings
+    from saccon_fdm.surrogate.fused_campaign import FusedSettings
+    from saccon_fdm.surrogate.kriging import KrigingSettings
+    from saccon_fdm.surrogate.store_tables import StoreTableSettings
+    from saccon_fdm.tables.build import TableBreakpoints
+
+    spec = {"name": "t", "description": "t"}
+    return [
+        (lambda: FullScaleAircraft(inertia=(1.0, 1.0, 0.0, 0.0)), "FullScaleAircraft.inertia"),
+        (lambda: ExecutorSettings(kind="dask"), "ExecutorSettings.scheduler"),
+        (lambda: PlanformParameters(y_kink=1.0), "PlanformParameters.y_kink"),
+        (lambda: ManoeuvreSpec(**spec, duration_s=(10.0, 5.0)), "ManoeuvreSpec.duration_s"),
+        (lambda: ManoeuvreSpec(**spec, final={"w": (0.0, 1.0)}), r"ManoeuvreSpec.final\['w'\]"),
+        (lambda: ManoeuvreSpec(**spec, objective="min_effort", effort_weight=0.0), "ManoeuvreSpec.effort_weight"),
+        (lambda: RansSettings(beta_deg=2.0), "RansSettings.beta_deg"),
+        (lambda: RansSettings(level="huge"), "RansSettings.level"),
+        (lambda: AdaptiveSettings(budget=4, n_candidates=1000), "AdaptiveSettings.n_candidates"),
+        (lambda: FusedSettings(budget={"baseline": 2}), r"FusedSettings.budget\['baseline'\]"),
+        (lambda: FusedSettings(low_grid=(3, 1, 7)), "FusedSettings.low_grid"),
+        (lambda: KrigingSettings(theta_bounds=(1.0, 0.5)), "KrigingSettings.theta_bounds"),
+        (lambda: KrigingSettings(blas_threads=0), "KrigingSettings.blas_threads"),
+        (lambda: StoreTableSettings(low_grid=(3, 19)), "StoreTableSettings.low_grid"),
+        (lambda: TableBreakpoints(delta_ail_deg=(1.0, 2.0)), "TableBreakpoints.delta_ail_deg"),
+    ]
+
+
+@pytest.mark.parametrize("make, key", _cross_field_cases())
+def test_hand_written_checks_raise_settings_errors_of_the_same_form(make, key):
+    """Checks the declarations cannot express (cross-field, tuples, mappings) raise :class:`SettingsError`
+    as ``"Class.field = value: ..."``, like the declared ones."""
+    with pytest.raises(SettingsError, match=rf"^{key} = .+: "):
+        make()

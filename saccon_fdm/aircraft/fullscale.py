@@ -14,7 +14,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from cfd.fields import check_fields, setting
+from cfd.fields import SettingsError, check_fields, setting
 
 from saccon_fdm.conventions.atmosphere import G0
 from saccon_fdm.conventions.reference import FULL_SCALE, MODEL_SCALE, SCALE_FACTOR, ReferenceGeometry
@@ -102,7 +102,7 @@ class FullScaleAircraft:
     def __post_init__(self) -> None:
         check_fields(self, "FullScaleAircraft")
         if len(self.inertia) != 4 or not all(i > 0 for i in self.inertia[:3]):
-            raise ValueError(f"FullScaleAircraft.inertia = {self.inertia!r}: need (Ix, Iy, Iz, Ixz) with Ix, Iy, Iz > 0")
+            raise SettingsError(f"FullScaleAircraft.inertia = {self.inertia!r}: need (Ix, Iy, Iz, Ixz) with Ix, Iy, Iz > 0")
 
     @property
     def scale(self) -> float:

@@ -16,7 +16,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Callable, Iterator
 
-from cfd.fields import check_fields, setting
+from cfd.fields import SettingsError, check_fields, setting
 from saccon_fdm.campaign.lifeline import exit_with_parent
 
 __all__ = ["ExecutorSettings", "EXECUTORS", "open_executor"]
@@ -47,13 +47,14 @@ class ExecutorSettings:
     def __post_init__(self) -> None:
         if self.scheduler is not None:
             if not isinstance(self.scheduler, str) or not _ADDRESS.match(self.scheduler):
-                raise ValueError(f"ExecutorSettings.scheduler = {self.scheduler!r}: expected an address like "
+                raise SettingsError(f"ExecutorSettings.scheduler = {self.scheduler!r}: expected an address like "
                                  "'tcp://HOST:PORT'")
             object.__setattr__(self, "kind", "dask")
         if self.kind not in EXECUTORS:                  # a registry look-up: KeyError, as every registry
             raise KeyError(f"ExecutorSettings.kind = {self.kind!r}: unknown; valid: {sorted(EXECUTORS)}")
         if self.kind == "dask" and self.scheduler is None:
-            raise ValueError("ExecutorSettings: kind 'dask' needs a scheduler address 'tcp://HOST:PORT'")
+            raise SettingsError("ExecutorSettings.scheduler = None: kind 'dask' needs a scheduler address "
+                                "'tcp://HOST:PORT'")
         check_fields(self, "ExecutorSettings")
 
 

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from cfd.fields import check_fields, setting
+from cfd.fields import SettingsError, check_fields, setting
 
 __all__ = [
     "PlanformParameters",
@@ -78,7 +78,7 @@ class PlanformParameters:
     def __post_init__(self) -> None:
         check_fields(self, "PlanformParameters")
         if self.y_kink >= 0.5 * self.span:
-            raise ValueError(f"PlanformParameters.y_kink = {self.y_kink!r}: must be < span/2 = {0.5 * self.span}")
+            raise SettingsError(f"PlanformParameters.y_kink = {self.y_kink!r}: must be < span/2 = {0.5 * self.span}")
 
 
 @dataclass(frozen=True)

@@ -32,7 +32,7 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from cfd.fields import check_fields, setting
+from cfd.fields import SettingsError, check_fields, setting
 from saccon_fdm.dynamics.aero import TableAero
 from saccon_fdm.dynamics.eom import STATE_NAMES, RigidBodyModel
 from saccon_fdm.dynamics.jsbsim_bridge import ComparisonFDM, write_planet
@@ -88,8 +88,9 @@ class CheckSettings:
         for name in ("segment_tol", "open_loop_tol"):
             tol = getattr(self, name)
             if tol is not None and set(tol) - set(_GROUPS):
-                raise ValueError(
-                    f"CheckSettings.{name}: unknown groups {sorted(set(tol) - set(_GROUPS))}; allowed {sorted(_GROUPS)}"
+                raise SettingsError(
+                    f"CheckSettings.{name} = {tol!r}: unknown groups {sorted(set(tol) - set(_GROUPS))}; "
+                    f"allowed {sorted(_GROUPS)}"
                 )
 
 

@@ -23,7 +23,7 @@ import math
 from dataclasses import dataclass, field, replace
 from typing import Mapping
 
-from cfd.fields import check_fields, setting
+from cfd.fields import SettingsError, check_fields, setting
 
 __all__ = ["VARIABLES", "OBJECTIVES", "RateLimits", "ManoeuvreSpec"]
 
@@ -44,12 +44,13 @@ normalised effector rates only."""
 
 
 def _pair(key: str, value, where: str) -> tuple[float, float]:
+    label = where if key == where else f"{where}[{key!r}]"
     try:
         lo, hi = (float(v) for v in value)
     except (TypeError, ValueError):
-        raise ValueError(f"ManoeuvreSpec.{where}[{key!r}] = {value!r}: give a (lower, upper) pair") from None
+        raise SettingsError(f"ManoeuvreSpec.{label} = {value!r}: give a (lower, upper) pair") from None
     if not lo <= hi:
-        raise ValueError(f"ManoeuvreSpec.{where}[{key!r}] = {value!r}: needs lower <= upper")
+        raise SettingsError(f"ManoeuvreSpec.{label} = {value!r}: needs lower <= upper")
     return lo, hi
 
 
@@ -141,20 +142,23 @@ class ManoeuvreSpec:
         check_fields(self, "ManoeuvreSpec")
         lo, hi = _pair("duration_s", self.duration_s, "duration_s")
         if not 0.0 < lo <= hi <= 600.0:
-            raise ValueError(f"ManoeuvreSpec.duration_s = {self.duration_s!r}: allowed 0 < lower <= upper <= 600 s")
+            raise SettingsError(f"ManoeuvreSpec.duration_s = {self.duration_s!r}: allowed 0 < lower <= upper <= 600 s")
         object.__setattr__(self, "duration_s", (lo, hi))
         for where in ("bounds", "relative_bounds", "final", "final_relative", "midpoint", "midpoint_relative"):
             checked = {}
             for key, value in dict(getattr(self, where)).items():
                 if key not in VARIABLES:
-                    raise ValueError(f"ManoeuvreSpec.{where}: unknown key {key!r}; allowed {sorted(VARIABLES)}")
+                    raise SettingsError(f"ManoeuvreSpec.{where}[{key!r}] = {value!r}: unknown key; allowed "
+                                        f"{sorted(VARIABLES)}")
                 checked[key] = _pair(key, value, where)
             object.__setattr__(self, where, checked)
         if self.objective == "min_effort" and self.effort_weight == 0.0:
-            raise ValueError("ManoeuvreSpec.effort_weight = 0 with objective 'min_effort': the cost would vanish")
+            raise SettingsError("ManoeuvreSpec.effort_weight = 0.0: must be > 0 with objective 'min_effort' (the cost "
+                                "would vanish)")
         if (self.midpoint or self.midpoint_relative) and not (lo == hi and self.segments % 2 == 0):
-            raise ValueError(f"ManoeuvreSpec {self.name!r}: midpoint constraints need a fixed duration_s and an even "
-                             f"number of segments (got duration_s={self.duration_s}, segments={self.segments})")
+            raise SettingsError(f"ManoeuvreSpec.segments = {self.segments!r} ({self.name!r}): midpoint constraints "
+                                f"need a fixed duration_s and an even number of segments (got duration_s="
+                                f"{self.duration_s}, segments={self.segments})")
 
     @property
     def fixed_duration(self) -> bool:

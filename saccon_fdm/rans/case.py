@@ -33,7 +33,7 @@ from dataclasses import dataclass, fields
 
 from cfd import settings as cs
 from cfd.assembly import build_solver, build_system
-from cfd.fields import check_fields, setting
+from cfd.fields import SettingsError, check_fields, setting
 from cfd.forces import Reference
 from cfd.numerics.reconstruction import LIMITERS
 from cfd.solver.steady import SteadyControl, SteadySolver
@@ -112,13 +112,14 @@ class RansSettings:
 
     def __post_init__(self):
         if not isinstance(self.level, GridLevel) and str(self.level).lower() not in LEVELS:
-            raise ValueError(f"level = {self.level!r}: must be one of {sorted(LEVELS)} or a GridLevel")
+            raise SettingsError(f"RansSettings.level = {self.level!r}: must be one of {sorted(LEVELS)} or a GridLevel")
         check_fields(self, "RansSettings")
         if self.span == "half":
             for name in ("beta_deg", "delta_ail_deg"):
                 if getattr(self, name) != 0.0:
-                    raise ValueError(f"{name} = {getattr(self, name)!r} with span = 'half': a half-span grid "
-                                     "(symmetry plane) needs a symmetric flow; use span = 'full'")
+                    raise SettingsError(f"RansSettings.{name} = {getattr(self, name)!r}: must be 0 with span = "
+                                        "'half' (a half-span grid, symmetry plane, needs a symmetric flow; use "
+                                        "span = 'full')")
 
     @property
     def alpha(self) -> float:

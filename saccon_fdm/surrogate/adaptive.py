@@ -24,7 +24,7 @@ from typing import Callable
 import numpy as np
 from scipy.stats import qmc
 
-from cfd.fields import check_fields, setting
+from cfd.fields import SettingsError, check_fields, setting
 from saccon_fdm.campaign.executors import ExecutorSettings, open_executor
 from saccon_fdm.campaign.runner import CampaignProgress, CampaignSettings, run_campaign
 from saccon_fdm.sources.base import COEFFICIENTS, AeroSource
@@ -101,11 +101,13 @@ class AdaptiveSettings:
         if self.candidate_grid is not None:
             grid = tuple(tuple(float(v) for v in axis) for axis in self.candidate_grid)
             if any(len(axis) < 2 for axis in grid):
-                raise ValueError("AdaptiveSettings.candidate_grid: every axis needs at least 2 breakpoints")
+                raise SettingsError(f"AdaptiveSettings.candidate_grid = {self.candidate_grid!r}: every axis needs at "
+                                    "least 2 breakpoints")
             object.__setattr__(self, "candidate_grid", grid)
         check_fields(self, "AdaptiveSettings")
         if self.n_candidates & (self.n_candidates - 1):
-            raise ValueError(f"AdaptiveSettings.n_candidates = {self.n_candidates}: must be a power of 2 (Sobol set)")
+            raise SettingsError(f"AdaptiveSettings.n_candidates = {self.n_candidates}: must be a power of 2 "
+                                "(Sobol set)")
         if self.criterion not in CRITERIA:
             raise KeyError(f"AdaptiveSettings.criterion = {self.criterion!r}: valid: {sorted(CRITERIA)}")
         if self.initial not in ("corners", "corners+faces"):

@@ -27,7 +27,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from cfd.fields import check_fields, setting
+from cfd.fields import SettingsError, check_fields, setting
 from saccon_fdm.surrogate.registry import correlation_option, regression_option
 
 __all__ = [
@@ -83,14 +83,14 @@ class KrigingSettings:
     def __post_init__(self) -> None:
         check_fields(self, "KrigingSettings")
         if self.blas_threads is not None and (int(self.blas_threads) != self.blas_threads or self.blas_threads < 1):
-            raise ValueError(f"KrigingSettings.blas_threads = {self.blas_threads!r}: a positive integer or None")
+            raise SettingsError(f"KrigingSettings.blas_threads = {self.blas_threads!r}: a positive integer or None")
         regression_option(self.regression)
         correlation_option(self.correlation)
         lo, hi = self.theta_bounds
         if not 0.0 < lo < hi:
-            raise ValueError(f"KrigingSettings.theta_bounds = {self.theta_bounds!r}: need 0 < low < high")
+            raise SettingsError(f"KrigingSettings.theta_bounds = {self.theta_bounds!r}: need 0 < low < high")
         if not lo <= self.theta0 <= hi:
-            raise ValueError(f"KrigingSettings.theta0 = {self.theta0!r}: outside theta_bounds {self.theta_bounds}")
+            raise SettingsError(f"KrigingSettings.theta0 = {self.theta0!r}: outside theta_bounds {self.theta_bounds}")
 
     def as_dict(self) -> dict:
         """The settings as a JSON-ready dict."""

@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from cfd.fields import check_fields, setting
+from cfd.fields import SettingsError, check_fields, setting
 from saccon_fdm.provenance import Provenance
 from saccon_fdm.sources.base import COEFFICIENTS, AeroConditions, AeroSource
 from saccon_fdm.store.sqlite_store import SampleStore
@@ -93,7 +93,7 @@ class StoreTableSettings:
     def __post_init__(self) -> None:
         check_fields(self, "StoreTableSettings")
         if len(self.low_grid) != 3 or any(isinstance(n, bool) or int(n) != n or n < 2 for n in self.low_grid):
-            raise ValueError(f"StoreTableSettings.low_grid = {self.low_grid!r}: three integers >= 2")
+            raise SettingsError(f"StoreTableSettings.low_grid = {self.low_grid!r}: three integers >= 2")
 
 
 @dataclass(frozen=True)

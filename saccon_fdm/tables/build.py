@@ -13,7 +13,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from cfd.fields import check_fields, setting
+from cfd.fields import SettingsError, check_fields, setting
 from saccon_fdm.provenance import Provenance
 from saccon_fdm.sources.base import COEFFICIENTS, AeroConditions, AeroSource
 from saccon_fdm.tables.model import DYNAMIC_TERMS, AeroTableModel
@@ -57,7 +57,7 @@ class TableBreakpoints:
             TableAxis(name, "-", getattr(self, name))  # validates monotonic, >= 2 points
             object.__setattr__(self, name, tuple(float(v) for v in getattr(self, name)))
         if 0.0 not in self.delta_ail_deg:
-            raise ValueError(
+            raise SettingsError(
                 f"TableBreakpoints.delta_ail_deg = {self.delta_ail_deg}: must contain 0 (the increment is zero there)"
             )
         check_fields(self, "TableBreakpoints")
