@@ -207,6 +207,7 @@ def _cross_field_cases():
 @pytest.mark.parametrize("make, key", _cross_field_cases())
 def test_hand_written_checks_raise_settings_errors_of_the_same_form(make, key):
     """Checks the declarations cannot express (cross-field, tuples, mappings) raise :class:`SettingsError`
-    as ``"Class.field = value: ..."``, like the declared ones."""
+    as ``"Class.field = value: ..."``, like the declared ones.
+    """
     with pytest.raises(SettingsError, match=rf"^{key} = .+: "):
         make()
