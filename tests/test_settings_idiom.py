@@ -175,6 +175,8 @@ def test_saccon_settings_reject_out_of_range_values(cls, base, name, bad):
 def _cross_field_cases():
     from saccon_fdm.aircraft.fullscale import FullScaleAircraft
     from saccon_fdm.campaign.executors import ExecutorSettings
+    from saccon_fdm.export.daveml.writer import DavemlSettings
+    from saccon_fdm.export.jsbsim.package import ExportSettings
     from saccon_fdm.geometry.parameters import PlanformParameters
     from saccon_fdm.manoeuvres.spec import ManoeuvreSpec
     from saccon_fdm.rans.case import RansSettings
@@ -201,6 +203,8 @@ def _cross_field_cases():
         (lambda: KrigingSettings(blas_threads=0), "KrigingSettings.blas_threads"),
         (lambda: StoreTableSettings(low_grid=(3, 19)), "StoreTableSettings.low_grid"),
         (lambda: TableBreakpoints(delta_ail_deg=(1.0, 2.0)), "TableBreakpoints.delta_ail_deg"),
+        (lambda: DavemlSettings(created="2 Jan 2026"), "DavemlSettings.created"),
+        (lambda: ExportSettings(name="my plane"), "ExportSettings.name"),
     ]
 
 

@@ -28,6 +28,7 @@ from pathlib import Path
 
 from lxml import etree
 
+from cfd.fields import SettingsError
 from saccon_fdm import __version__
 from saccon_fdm.conventions.reference import FULL_SCALE, ReferenceGeometry
 from saccon_fdm.export.daveml.names import AXIS_VAR, INPUTS, LOADS, RATES, REFERENCE, TOTALS, Signal
@@ -71,7 +72,7 @@ class DavemlSettings:
             try:
                 _dt.date.fromisoformat(self.created)
             except ValueError:
-                raise ValueError(f"DavemlSettings.created = {self.created!r}: use YYYY-MM-DD") from None
+                raise SettingsError(f"DavemlSettings.created = {self.created!r}: use YYYY-MM-DD") from None
 
 
 def _num(v: float) -> str:

@@ -20,6 +20,7 @@ from pathlib import Path
 
 from lxml import etree
 
+from cfd.fields import SettingsError
 from saccon_fdm import __version__
 from saccon_fdm.aircraft.fullscale import FullScaleAircraft
 from saccon_fdm.export.flightgear import flightgear_files
@@ -67,7 +68,7 @@ class ExportSettings:
 
     def __post_init__(self) -> None:
         if not self.name or not self.name.replace("_", "").replace("-", "").isalnum():
-            raise ValueError(f"ExportSettings.name = {self.name!r}: use letters, digits, '-' and '_' only")
+            raise SettingsError(f"ExportSettings.name = {self.name!r}: use letters, digits, '-' and '_' only")
 
 
 def script_path(kind: str, name: str = AIRCRAFT_NAME) -> str:
