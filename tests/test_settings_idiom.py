@@ -94,6 +94,7 @@ def _classes():
     from saccon_fdm.grids.settings import GridLevel, GridSettings
     from saccon_fdm.lowfi.settings import VLMSettings
     from saccon_fdm.rans.case import RansSettings
+    from saccon_fdm.rans.polar import PolarSettings
     from saccon_fdm.rans.source import RansSourceSettings
     from saccon_fdm.replay.scale import ModelScale
     from saccon_fdm.surrogate.adaptive import AdaptiveSettings
@@ -141,6 +142,7 @@ def _classes():
         (FusedSettings, {}, "holdout", -1),
         (FusedSettings, {}, "batch_size", 0),
         (FusedSettings, {}, "n_candidates", 0),
+        (PolarSettings, {}, "max_iterations", 0),
     ]
 
 
@@ -180,6 +182,7 @@ def _cross_field_cases():
     from saccon_fdm.geometry.parameters import PlanformParameters
     from saccon_fdm.manoeuvres.spec import ManoeuvreSpec
     from saccon_fdm.rans.case import RansSettings
+    from saccon_fdm.rans.polar import PolarSettings
     from saccon_fdm.surrogate.adaptive import AdaptiveSettings
     from saccon_fdm.surrogate.fused_campaign import FusedSettings
     from saccon_fdm.surrogate.kriging import KrigingSettings
@@ -196,6 +199,8 @@ def _cross_field_cases():
         (lambda: ManoeuvreSpec(**spec, objective="min_effort", effort_weight=0.0), "ManoeuvreSpec.effort_weight"),
         (lambda: RansSettings(beta_deg=2.0), "RansSettings.beta_deg"),
         (lambda: RansSettings(level="huge"), "RansSettings.level"),
+        (lambda: PolarSettings(alpha_deg=5.0), "PolarSettings.alpha_deg"),
+        (lambda: PolarSettings(warm_start=1), "PolarSettings.warm_start"),
         (lambda: AdaptiveSettings(budget=4, n_candidates=1000), "AdaptiveSettings.n_candidates"),
         (lambda: FusedSettings(budget={"baseline": 2}), r"FusedSettings.budget\['baseline'\]"),
         (lambda: FusedSettings(low_grid=(3, 1, 7)), "FusedSettings.low_grid"),

@@ -49,6 +49,7 @@ from pathlib import Path
 
 import numpy as np
 
+from cfd.fields import SettingsError, check_fields, setting
 from saccon_fdm.grids import SPANS
 from saccon_fdm.rans.case import CONFIGS, RansSettings
 
@@ -175,14 +176,14 @@ class PolarSettings:
     """
 
     case: RansSettings
-    max_iterations: int | None
-    warm_start: bool
+    max_iterations: int | None = setting(None, lo=1, integer=True, doc="iteration limit of every angle")
+    warm_start: bool = False
 
     def __init__(self, case: RansSettings | None = None, *, max_iterations: int | None = None,
                  warm_start: bool = False, **case_fields) -> None:
         if "alpha_deg" in case_fields:
-            raise ValueError(f"alpha_deg = {case_fields['alpha_deg']!r}: a polar runs the angles given to run_polar; "
-                             f"do not set one")
+            raise SettingsError(f"PolarSettings.alpha_deg = {case_fields['alpha_deg']!r}: a polar runs the angles "
+                                "given to run_polar; do not set one")
         if case is None:
             case = RansSettings(**case_fields)
         elif case_fields:
@@ -190,15 +191,14 @@ class PolarSettings:
         elif not isinstance(case, RansSettings):
             raise TypeError(f"case: expected a RansSettings, got {type(case).__name__}")
         if not isinstance(case.level, str):
-            raise ValueError(f"level = {case.level!r}: a polar needs a named level (one of its CSV columns)")
-        m = max_iterations
-        if m is not None and (isinstance(m, bool) or not isinstance(m, int) or m < 1):
-            raise ValueError(f"max_iterations = {m!r}: must be an integer >= 1 or None")
+            raise SettingsError(f"PolarSettings.level = {case.level!r}: a polar needs a named level (one of its CSV "
+                                "columns)")
         if not isinstance(warm_start, bool):
-            raise ValueError(f"warm_start = {warm_start!r}: must be True or False")
+            raise SettingsError(f"PolarSettings.warm_start = {warm_start!r}: must be True or False")
         object.__setattr__(self, "case", case)
-        object.__setattr__(self, "max_iterations", m)
+        object.__setattr__(self, "max_iterations", max_iterations)
         object.__setattr__(self, "warm_start", warm_start)
+        check_fields(self, "PolarSettings")
 
     config = _case_view("config", "Configuration, a name of :data:`CONFIGS`.")
     span = _case_view("span", "\"half\" or \"full\".")
