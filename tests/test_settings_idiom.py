@@ -84,6 +84,7 @@ def _classes():
     from saccon_fdm.campaign.executors import ExecutorSettings
     from saccon_fdm.campaign.runner import CampaignSettings
     from saccon_fdm.conventions.reference import ReferenceGeometry
+    from saccon_fdm.export.daveml.shots import ShotSettings
     from saccon_fdm.geometry.parameters import (
         AileronParameters,
         LeadingEdgeParameters,
@@ -93,8 +94,11 @@ def _classes():
     from saccon_fdm.grids.settings import GridLevel, GridSettings
     from saccon_fdm.lowfi.settings import VLMSettings
     from saccon_fdm.rans.case import RansSettings
+    from saccon_fdm.rans.polar import PolarSettings
     from saccon_fdm.rans.source import RansSourceSettings
+    from saccon_fdm.replay.scale import ModelScale
     from saccon_fdm.surrogate.adaptive import AdaptiveSettings
+    from saccon_fdm.surrogate.fused_campaign import FusedSettings
     from saccon_fdm.surrogate.kriging import KrigingSettings
     from saccon_fdm.surrogate.store_tables import StoreTableSettings
     from saccon_fdm.tables.build import TableBreakpoints
@@ -130,7 +134,34 @@ def _classes():
         (RansSourceSettings, {}, "max_iterations", 0),
         (RansSourceSettings, {}, "threads", -1),
         (StoreTableSettings, {}, "min_samples", 2),
+        (ShotSettings, {}, "n_random", -1),
+        (ShotSettings, {}, "rel_tol", 0.0),
+        (ShotSettings, {}, "rate_max_rad_s", 2.5),
+        (ModelScale, {"v0": 80.0}, "v0", 0.0),
+        (ModelScale, {"v0": 80.0}, "reynolds", 1e3),
+        (FusedSettings, {}, "holdout", -1),
+        (FusedSettings, {}, "batch_size", 0),
+        (FusedSettings, {}, "n_candidates", 0),
+        (PolarSettings, {}, "max_iterations", 0),
     ]
+
+
+def _choice_classes():
+    from saccon_fdm.report import ReportSettings
+
+    return [
+        (ReportSettings, {}, "config", "xle"),
+    ]
+
+
+@pytest.mark.parametrize("cls, base, name, bad", _choice_classes(), ids=lambda v: getattr(v, "__name__", None))
+def test_saccon_settings_reject_values_outside_their_choices(cls, base, name, bad):
+    """A choice field is declared with its choices, and a bad value names class, field, value and the choices."""
+    declared = {f.name: f.metadata for f in dataclasses.fields(cls)}
+    assert declared[name].get("choices")
+    cls(**base)                                      # the defaults are valid
+    with pytest.raises(SettingsError, match=rf"{cls.__name__}\.{name} = {bad!r}: allowed values are"):
+        cls(**{**base, name: bad})
 
 
 @pytest.mark.parametrize("cls, base, name, bad", _classes(), ids=lambda v: getattr(v, "__name__", None))
@@ -141,3 +172,51 @@ def test_saccon_settings_reject_out_of_range_values(cls, base, name, bad):
     cls(**base)                                      # the defaults are valid
     with pytest.raises(ValueError, match=rf"{cls.__name__}\.{name} = {bad!r}: must be"):
         cls(**{**base, name: bad})
+
+
+def _cross_field_cases():
+    from saccon_fdm.aircraft.fullscale import FullScaleAircraft
+    from saccon_fdm.campaign.executors import ExecutorSettings
+    from saccon_fdm.export.daveml.writer import DavemlSettings
+    from saccon_fdm.export.jsbsim.package import ExportSettings
+    from saccon_fdm.geometry.parameters import PlanformParameters
+    from saccon_fdm.manoeuvres.spec import ManoeuvreSpec
+    from saccon_fdm.rans.case import RansSettings
+    from saccon_fdm.rans.polar import PolarSettings
+    from saccon_fdm.surrogate.adaptive import AdaptiveSettings
+    from saccon_fdm.surrogate.fused_campaign import FusedSettings
+    from saccon_fdm.surrogate.kriging import KrigingSettings
+    from saccon_fdm.surrogate.store_tables import StoreTableSettings
+    from saccon_fdm.tables.build import TableBreakpoints
+
+    spec = {"name": "t", "description": "t"}
+    return [
+        (lambda: FullScaleAircraft(inertia=(1.0, 1.0, 0.0, 0.0)), "FullScaleAircraft.inertia"),
+        (lambda: ExecutorSettings(kind="dask"), "ExecutorSettings.scheduler"),
+        (lambda: PlanformParameters(y_kink=1.0), "PlanformParameters.y_kink"),
+        (lambda: ManoeuvreSpec(**spec, duration_s=(10.0, 5.0)), "ManoeuvreSpec.duration_s"),
+        (lambda: ManoeuvreSpec(**spec, final={"w": (0.0, 1.0)}), r"ManoeuvreSpec.final\['w'\]"),
+        (lambda: ManoeuvreSpec(**spec, objective="min_effort", effort_weight=0.0), "ManoeuvreSpec.effort_weight"),
+        (lambda: RansSettings(beta_deg=2.0), "RansSettings.beta_deg"),
+        (lambda: RansSettings(level="huge"), "RansSettings.level"),
+        (lambda: PolarSettings(alpha_deg=5.0), "PolarSettings.alpha_deg"),
+        (lambda: PolarSettings(warm_start=1), "PolarSettings.warm_start"),
+        (lambda: AdaptiveSettings(budget=4, n_candidates=1000), "AdaptiveSettings.n_candidates"),
+        (lambda: FusedSettings(budget={"baseline": 2}), r"FusedSettings.budget\['baseline'\]"),
+        (lambda: FusedSettings(low_grid=(3, 1, 7)), "FusedSettings.low_grid"),
+        (lambda: KrigingSettings(theta_bounds=(1.0, 0.5)), "KrigingSettings.theta_bounds"),
+        (lambda: KrigingSettings(blas_threads=0), "KrigingSettings.blas_threads"),
+        (lambda: StoreTableSettings(low_grid=(3, 19)), "StoreTableSettings.low_grid"),
+        (lambda: TableBreakpoints(delta_ail_deg=(1.0, 2.0)), "TableBreakpoints.delta_ail_deg"),
+        (lambda: DavemlSettings(created="2 Jan 2026"), "DavemlSettings.created"),
+        (lambda: ExportSettings(name="my plane"), "ExportSettings.name"),
+    ]
+
+
+@pytest.mark.parametrize("make, key", _cross_field_cases())
+def test_hand_written_checks_raise_settings_errors_of_the_same_form(make, key):
+    """Checks the declarations cannot express (cross-field, tuples, mappings) raise :class:`SettingsError`
+    as ``"Class.field = value: ..."``, like the declared ones.
+    """
+    with pytest.raises(SettingsError, match=rf"^{key} = .+: "):
+        make()
