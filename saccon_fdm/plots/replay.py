@@ -18,6 +18,24 @@ from saccon_fdm.replay.compare import COEFFS
 __all__ = ["plot_histories", "plot_hysteresis", "plot_delta_cp"]
 
 
+def _finish_axes(ax, ylabel: str, first: bool) -> None:
+    """Label and grid one coefficient panel; the first panel carries the legend."""
+    ax.set_ylabel(ylabel)
+    ax.grid(alpha=0.3)
+    if first:
+        ax.legend(fontsize=7)
+
+
+def _save(fig, path, title: str, tight: bool = True) -> Path:
+    """Give ``fig`` its title and write it as a PNG at ``path``."""
+    fig.suptitle(title)
+    if tight:
+        fig.tight_layout()
+    path = Path(path)
+    fig.savefig(path, dpi=110)
+    return path
+
+
 def _steady(rec):
     return (rec or {}).get("steady_samples") or {}
 
@@ -35,15 +53,8 @@ def plot_histories(cmp: dict, path, record=None, title: str = "") -> Path:
         if c in ss:
             ax.plot(ss["t_s"], ss[c], "gs", ms=6, label="steady RANS")
         ax.set_xlabel("t [s]")
-        ax.set_ylabel(c)
-        ax.grid(alpha=0.3)
-        if i == 0:
-            ax.legend(fontsize=7)
-    fig.suptitle(title)
-    fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path, dpi=110)
-    return path
+        _finish_axes(ax, c, first=i == 0)
+    return _save(fig, path, title)
 
 
 def plot_hysteresis(cmp: dict, path, record=None, title: str = "") -> Path:
@@ -62,15 +73,8 @@ def plot_hysteresis(cmp: dict, path, record=None, title: str = "") -> Path:
         if c in ss and "alpha_deg" in ss:
             ax.plot(ss["alpha_deg"], ss[c], "gs", ms=6, label="steady RANS")
         ax.set_xlabel("alpha [deg]")
-        ax.set_ylabel(c)
-        ax.grid(alpha=0.3)
-        if i == 0:
-            ax.legend(fontsize=7)
-    fig.suptitle(title)
-    fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path, dpi=110)
-    return path
+        _finish_axes(ax, c, first=i == 0)
+    return _save(fig, path, title)
 
 
 def plot_delta_cp(x, upper, dcp, path, title: str = "Delta Cp", vmax=None) -> Path:
@@ -86,7 +90,4 @@ def plot_delta_cp(x, upper, dcp, path, title: str = "Delta Cp", vmax=None) -> Pa
         ax.set_xlabel("y [m]")
         ax.set_ylabel("-x [m]")
         fig.colorbar(sc, ax=ax, shrink=0.8)
-    fig.suptitle(title)
-    path = Path(path)
-    fig.savefig(path, dpi=110)
-    return path
+    return _save(fig, path, title, tight=False)
