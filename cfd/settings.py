@@ -123,7 +123,10 @@ class SolverSettings:
     solve; reused factors are renewed every ``refactor_every`` iterations, when a solve with
     them misses its tolerance, and (``refactor_cfl`` > 1) once the CFL number has changed by
     more than that factor since they were computed (adaptive reuse, which also renews factors
-    after a solve with them that took more than half of ``gmres_iterations``).  ``lag_jacobian``: the matrix the reused
+    after a solve with them that took more than half of ``gmres_iterations``).  ``stale_gmres_iterations``
+    caps the GMRES iterations of a solve with reused factors (0: ``gmres_iterations``), and
+    ``continue_after_miss`` lets the solve with the renewed factors start from the missed
+    iterate.  ``lag_jacobian``: the matrix the reused
     factors were computed from serves the iterations they serve, its diagonal ``V / dt``
     updated (assembly is then done once per factorisation).  With a plane
     preconditioner the turbulence equations are solved by GMRES preconditioned by the LU of
@@ -149,6 +152,10 @@ class SolverSettings:
     gmres_tol: float = _f(1e-3, lo=0.0, lo_open=True, hi=1.0, doc="relative tolerance of one GMRES solve")
     gmres_iterations: int = _f(20, integer=True, lo=1, doc="largest number of iterations of one GMRES solve")
     refactor_every: int = _f(10, integer=True, lo=1, doc="age limit of reused factors [iterations]")
+    stale_gmres_iterations: int = _f(0, integer=True, lo=0, doc="GMRES budget of a solve with reused plane or line "
+                                                                "factors before they are renewed; 0 = gmres_iterations")
+    continue_after_miss: bool = _f(False, doc="after a solve with reused factors missed its tolerance, continue "
+                                              "from its iterate with the fresh factors instead of from zero")
     refactor_cfl: float = _f(0.0, lo=0.0, doc="renew reused factors once the CFL number has changed by more "
                                               "than this factor since they were computed; 0 = off")
     lag_jacobian: bool = _f(False, doc="reuse the first-order matrix with its factors (diagonal V/dt updated "

@@ -147,18 +147,30 @@ class ImplicitOperator:
         With a plane or line preconditioner: reused factors with which GMRES needed more
         than this many iterations are renewed for the next solve (the solve itself is
         kept); None: renewed only when GMRES misses its tolerance with them.
+    stale_iterations : int, optional
+        With a plane or line preconditioner: the GMRES budget of a solve with reused
+        factors (at most ``gmres_iterations``); None: ``gmres_iterations``.  A solve that
+        misses its tolerance with reused factors renews them and is solved again.
+    continue_after_miss : bool
+        That second solve continues from the iterate of the missed one (GMRES with the fresh
+        factors on its residual, to the same tolerance relative to the right-hand side),
+        instead of starting again from zero.
     """
 
     def __init__(self, system, linear_solver="lu", gmres_tol=1e-3, refactor_every=10, reuse_tol=0.05,
                  max_refine=3, preconditioner="ilu", gmres_iterations=20, plane_axis=2, lag_matrix=False,
-                 renew_above=None):
+                 renew_above=None, stale_iterations=None, continue_after_miss=False):
         if linear_solver not in ("lu", "gmres"):
             raise ValueError(f"linear_solver {linear_solver!r} not in ['gmres', 'lu']")
         if preconditioner not in PRECONDITIONERS:
             raise ValueError(f"preconditioner {preconditioner!r} not in {sorted(PRECONDITIONERS)}")
         if not (isinstance(gmres_iterations, int) and gmres_iterations >= 1):
             raise ValueError(f"gmres_iterations = {gmres_iterations!r}: must be an integer >= 1")
+        if stale_iterations is not None and not (isinstance(stale_iterations, int) and stale_iterations >= 1):
+            raise ValueError(f"stale_iterations = {stale_iterations!r}: must be None or an integer >= 1")
         self.sys = system
+        self.stale_iterations = stale_iterations
+        self.continue_after_miss = bool(continue_after_miss)
         self.linear_solver = linear_solver
         self.preconditioner = preconditioner
         self.gmres_iterations = gmres_iterations
@@ -483,6 +495,44 @@ class ImplicitOperator:
             out[:, 2] = rhs[:, 2] / self._diag
         return out, f"nk({k}{info})"
 
+    def _solve_preconditioned(self, A, b):
+        """GMRES with the plane or line preconditioner: (x, iterations, converged, info).
+
+        Reused factors get ``stale_iterations`` GMRES iterations; when they miss the
+        tolerance they are renewed at once and the system is solved again (from the missed
+        iterate with ``continue_after_miss``: GMRES on its residual ``b - A x`` to the
+        tolerance ``gmres_tol |b| / |b - A x|``, so the sum meets ``gmres_tol``).
+        """
+        info = ""
+        Ar = A.tocsr()                  # for the products: CSR is 1.3-1.5x faster than CSC
+        fresh = self._lu is None or self._lu_age >= self.refactor_every
+        budget = self.gmres_iterations
+        if not fresh and self.stale_iterations is not None:
+            budget = min(self.stale_iterations, budget)
+        M = self._preconditioner(A)
+        x, k, ok = fgmres(Ar.__matmul__, b, M.apply(Ar), self.gmres_tol, budget)
+        self.stats["krylov_iterations"] += k
+        if not (ok or fresh):
+            # factors of an earlier matrix that no longer precondition this one: renew them
+            # and solve again (on the SACCON tip at CFL 100 the inexact solves of stale
+            # factors fed a growing oscillation)
+            self._lu_age = self.refactor_every
+            info = ", refactor"
+            M = self._preconditioner(A)
+            r = b - Ar @ x if self.continue_after_miss else b
+            rn, bn = np.sqrt(r @ r), np.sqrt(b @ b)
+            if rn <= self.gmres_tol * bn:
+                ok = True
+            else:
+                d, k2, ok = fgmres(Ar.__matmul__, r, M.apply(Ar), self.gmres_tol * bn / rn, self.gmres_iterations)
+                self.stats["krylov_iterations"] += k2
+                x, k = (x + d, k + k2) if self.continue_after_miss else (d, k2)
+                info += ", continued" if self.continue_after_miss else ""
+        elif ok and not fresh and self.renew_above is not None and k > self.renew_above:
+            self.renew()                # the reused factors have degraded: fresh ones next time
+            info += ", renew"
+        return x, k, ok, info
+
     def solve(self, A, rhs):
         """Solve A x = rhs, rhs shape (ncells, 5); returns (x, info string).
 
@@ -529,23 +579,7 @@ class ImplicitOperator:
             out[:, c] = x.reshape(-1, len(c))
             return out, "lu"
         if self.planes is not None:
-            info = ""
-            Ar = A.tocsr()                  # for the products: CSR is 1.3-1.5x faster than CSC
-            for attempt in range(2):
-                fresh = self._lu is None or self._lu_age >= self.refactor_every
-                M = self._preconditioner(A)
-                x, k, ok = fgmres(Ar.__matmul__, b, M.apply(Ar), self.gmres_tol, self.gmres_iterations)
-                self.stats["krylov_iterations"] += k
-                if ok or fresh:
-                    break
-                # factors of an earlier matrix that no longer precondition this one: renew them
-                # and solve again (on the SACCON tip at CFL 100 the inexact solves of stale
-                # factors fed a growing oscillation)
-                self._lu_age = self.refactor_every
-                info = ", refactor"
-            if ok and not fresh and self.renew_above is not None and k > self.renew_above:
-                self.renew()                # the reused factors have degraded: fresh ones next time
-                info += ", renew"
+            x, k, ok, info = self._solve_preconditioned(A, b)
             out[:, c] = x.reshape(-1, len(c))
             return out, f"gmres-planes({k}{info}{'' if ok else ', inexact'})"
         ilu = spla.spilu(A, drop_tol=1e-5, fill_factor=4, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,

@@ -124,7 +124,9 @@ class SteadySolver:
         self.op = ImplicitOperator(system, control.linear_solver, gmres_tol=control.gmres_tol,
                                    refactor_every=control.refactor_every, preconditioner=control.preconditioner,
                                    gmres_iterations=control.gmres_iterations, lag_matrix=control.lag_jacobian,
-                                   renew_above=control.gmres_iterations // 2 if control.refactor_cfl > 0 else None)
+                                   renew_above=control.gmres_iterations // 2 if control.refactor_cfl > 0 else None,
+                                   stale_iterations=control.stale_gmres_iterations or None,
+                                   continue_after_miss=control.continue_after_miss)
         self.top = None
         if system.turb is not None:
             from ..turbulence.implicit import TurbulenceImplicit
