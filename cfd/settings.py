@@ -126,7 +126,8 @@ class SolverSettings:
     after a solve with them that took more than half of ``gmres_iterations``).  ``stale_gmres_iterations``
     caps the GMRES iterations of a solve with reused factors (0: ``gmres_iterations``), and
     ``continue_after_miss`` lets the solve with the renewed factors start from the missed
-    iterate.  ``lag_jacobian``: the matrix the reused
+    iterate.  ``line_solver = "thomas"`` factorises the line stage of "planes_lines" by the
+    block Thomas algorithm instead of SuperLU (same solves to round-off).  ``lag_jacobian``: the matrix the reused
     factors were computed from serves the iterations they serve, its diagonal ``V / dt``
     updated (assembly is then done once per factorisation).  With a plane
     preconditioner the turbulence equations are solved by GMRES preconditioned by the LU of
@@ -154,6 +155,9 @@ class SolverSettings:
     refactor_every: int = _f(10, integer=True, lo=1, doc="age limit of reused factors [iterations]")
     stale_gmres_iterations: int = _f(0, integer=True, lo=0, doc="GMRES budget of a solve with reused plane or line "
                                                                 "factors before they are renewed; 0 = gmres_iterations")
+    line_solver: str = _f("superlu", choices=("superlu", "thomas"),
+                          doc="factorisation of the line stage of planes_lines: SuperLU, or block Thomas along "
+                              "the ordered lines")
     continue_after_miss: bool = _f(False, doc="after a solve with reused factors missed its tolerance, continue "
                                               "from its iterate with the fresh factors instead of from zero")
     refactor_cfl: float = _f(0.0, lo=0.0, doc="renew reused factors once the CFL number has changed by more "

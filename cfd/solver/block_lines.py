@@ -103,7 +103,12 @@ class _Positions:
 
 
 class LineFactors:
-    """Block Thomas factors of the lines of one axis; ``solve(v)`` with v of shape (N,)."""
+    """Block Thomas factors of the lines of one axis; ``solve(v)`` with v of shape (N,).
+
+    Stored per line group: ``D'_m^-1``, ``G_m = D'_m^-1 L_m`` and ``E_m``, so that the forward
+    sweep is ``y_m = D'_m^-1 b_m - G_m y_(m-1)``, its first term one batched product over all
+    positions of the line.
+    """
 
     def __init__(self, lines, blocks, nb, ncells):
         self.lines, self.nb, self.ncells = lines, nb, ncells
@@ -116,26 +121,20 @@ class LineFactors:
                 Dm = D[:, m] if m == 0 else D[:, m] - L[:, m] @ E[:, m - 1]   # D'_m = D_m - L_m E_(m-1)
                 Dinv[:, m] = np.linalg.inv(Dm)
                 E[:, m] = Dinv[:, m] @ U[:, m]                                # E_m = D'_m^-1 U_m
-            self.factors.append((Dinv, L, E))
+            self.factors.append((Dinv, Dinv @ L, E))
 
     def solve(self, v):
         """Solve every line's block-tridiagonal system for the right-hand side v, shape (N,)."""
         nb = self.nb
         V = v.reshape(self.ncells, nb)
         out = np.empty_like(V)
-        for cells, (Dinv, L, E) in zip(self.lines, self.factors):
-            B = V[cells]                                                      # (nlines, n, nb)
+        for cells, (Dinv, G, E) in zip(self.lines, self.factors):
             n = cells.shape[1]
-            Y = np.empty_like(B)
-            y = np.einsum("lij,lj->li", Dinv[:, 0], B[:, 0])
-            Y[:, 0] = y
-            for m in range(1, n):                 # y_m = D'_m^-1 (b_m - L_m y_(m-1))
-                y = np.einsum("lij,lj->li", Dinv[:, m], B[:, m] - np.einsum("lij,lj->li", L[:, m], y))
-                Y[:, m] = y
-            x = Y[:, n - 1]
+            Y = (Dinv @ V[cells][..., None])[..., 0]                          # D'_m^-1 b_m, (nlines, n, nb)
+            for m in range(1, n):                 # y_m = D'_m^-1 b_m - G_m y_(m-1)
+                Y[:, m] -= (G[:, m] @ Y[:, m - 1, :, None])[..., 0]
             for m in range(n - 2, -1, -1):        # x_m = y_m - E_m x_(m+1)
-                x = Y[:, m] - np.einsum("lij,lj->li", E[:, m], x)
-                Y[:, m] = x
+                Y[:, m] -= (E[:, m] @ Y[:, m + 1, :, None])[..., 0]
             out[cells] = Y
         return out.reshape(-1)
 

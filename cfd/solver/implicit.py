@@ -48,12 +48,14 @@ import scipy.sparse.linalg as spla
 from ..numerics.roe import dissipation_matrix, flux_jacobian
 from .block_lines import LineSweepPreconditioner
 from .faces import slab
+from .line_order import ordered_lines
 from .planes import PlanePreconditioner, line_ids, plane_ids
 
 log = logging.getLogger(__name__)
 
 NV = 5
 PRECONDITIONERS = ("ilu", "planes", "planes_lines", "lines")
+LINE_SOLVERS = ("superlu", "thomas")
 
 
 def fgmres(op, b, prec, tol, maxiter):
@@ -155,17 +157,23 @@ class ImplicitOperator:
         That second solve continues from the iterate of the missed one (GMRES with the fresh
         factors on its residual, to the same tolerance relative to the right-hand side),
         instead of starting again from zero.
+    line_solver : {"superlu", "thomas"}
+        Factorisation of the line stage of ``"planes_lines"``: SuperLU of all lines, or the
+        block Thomas algorithm along the ordered lines (:mod:`cfd.solver.line_order`; SuperLU
+        where a line is closed or branches).
     """
 
     def __init__(self, system, linear_solver="lu", gmres_tol=1e-3, refactor_every=10, reuse_tol=0.05,
                  max_refine=3, preconditioner="ilu", gmres_iterations=20, plane_axis=2, lag_matrix=False,
-                 renew_above=None, stale_iterations=None, continue_after_miss=False):
+                 renew_above=None, stale_iterations=None, continue_after_miss=False, line_solver="superlu"):
         if linear_solver not in ("lu", "gmres"):
             raise ValueError(f"linear_solver {linear_solver!r} not in ['gmres', 'lu']")
         if preconditioner not in PRECONDITIONERS:
             raise ValueError(f"preconditioner {preconditioner!r} not in {sorted(PRECONDITIONERS)}")
         if not (isinstance(gmres_iterations, int) and gmres_iterations >= 1):
             raise ValueError(f"gmres_iterations = {gmres_iterations!r}: must be an integer >= 1")
+        if line_solver not in LINE_SOLVERS:
+            raise ValueError(f"line_solver {line_solver!r} not in {sorted(LINE_SOLVERS)}")
         if stale_iterations is not None and not (isinstance(stale_iterations, int) and stale_iterations >= 1):
             raise ValueError(f"stale_iterations = {stale_iterations!r}: must be None or an integer >= 1")
         self.sys = system
@@ -196,7 +204,14 @@ class ImplicitOperator:
         elif preconditioner in ("planes", "planes_lines"):
             self.plane = plane_ids(system, self.gpad, plane_axis)
             line = line_ids(system, self.gpad, plane_axis) if preconditioner == "planes_lines" else None
-            self.planes = PlanePreconditioner(self.plane, len(self.comp), line, getattr(system, "nthreads", 1))
+            order = None
+            if line is not None and line_solver == "thomas":
+                order = ordered_lines(system, self.gpad, plane_axis)
+                if order is None:
+                    log.warning("line_solver 'thomas': a line along axis %d is closed or branches; SuperLU "
+                                "factorises the lines", plane_axis)
+            self.planes = PlanePreconditioner(self.plane, len(self.comp), line, getattr(system, "nthreads", 1),
+                                              order)
             log.info("plane preconditioner: %d planes normal to axis %d%s", int(self.plane.max()) + 1, plane_axis,
                      "" if line is None else f", {int(line.max()) + 1} lines along it")
 

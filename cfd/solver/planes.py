@@ -56,6 +56,7 @@ import scipy.sparse.csgraph as csgraph
 
 from ..numerics.lagged import factorise_symmetric as factorise
 from .faces import slab
+from .line_order import ThomasLines
 from .threads import thread_pool
 
 
@@ -234,20 +235,29 @@ class PlanePreconditioner:
     threads : int
         Worker threads of the factorisations and solves (:class:`GroupedLU`); 1: one LU
         of all planes.
+    line_order : list of ndarray, optional
+        The lines' cells in line order (:func:`cfd.solver.line_order.ordered_lines`): the
+        line stage is then factorised by the block Thomas algorithm
+        (:class:`cfd.solver.line_order.ThomasLines`) instead of SuperLU; same solves to
+        round-off.
     """
 
-    def __init__(self, plane, block, line=None, threads=1):
+    def __init__(self, plane, block, line=None, threads=1, line_order=None):
         if not (isinstance(threads, int) and threads >= 1):
             raise ValueError(f"threads = {threads!r}: must be an integer >= 1")
         self.plane_ids = np.asarray(plane)
         self.line_ids = None if line is None else np.asarray(line)
         self.threads = threads
+        self.line_order = line_order
         self._planes = PlaneRestriction(plane, block)
-        self._lines = None if line is None else PlaneRestriction(line, block)
+        self._lines = None
+        if line is not None:
+            self._lines = PlaneRestriction(line, block) if line_order is None else \
+                ThomasLines(line_order, block, self.plane_ids.size)
 
     def scalar(self):
         """The same preconditioner for one unknown per cell (the turbulence equations)."""
-        return PlanePreconditioner(self.plane_ids, 1, self.line_ids, self.threads)
+        return PlanePreconditioner(self.plane_ids, 1, self.line_ids, self.threads, self.line_order)
 
     def factorise(self, A, same_pattern=False):
         """:class:`PlaneFactors` of A (see :meth:`PlaneRestriction.restrict`)."""

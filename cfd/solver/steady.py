@@ -126,7 +126,8 @@ class SteadySolver:
                                    gmres_iterations=control.gmres_iterations, lag_matrix=control.lag_jacobian,
                                    renew_above=control.gmres_iterations // 2 if control.refactor_cfl > 0 else None,
                                    stale_iterations=control.stale_gmres_iterations or None,
-                                   continue_after_miss=control.continue_after_miss)
+                                   continue_after_miss=control.continue_after_miss,
+                                   line_solver=control.line_solver)
         self.top = None
         if system.turb is not None:
             from ..turbulence.implicit import TurbulenceImplicit
