@@ -127,7 +127,9 @@ class SolverSettings:
     caps the GMRES iterations of a solve with reused factors (0: ``gmres_iterations``), and
     ``continue_after_miss`` lets the solve with the renewed factors start from the missed
     iterate.  ``line_solver = "thomas"`` factorises the line stage of "planes_lines" by the
-    block Thomas algorithm instead of SuperLU (same solves to round-off).  ``lag_jacobian``: the matrix the reused
+    block Thomas algorithm instead of SuperLU (same solves to round-off), and
+    ``plane_precision = "single"`` factorises the planes in float32 (GMRES stays in double
+    precision).  ``lag_jacobian``: the matrix the reused
     factors were computed from serves the iterations they serve, its diagonal ``V / dt``
     updated (assembly is then done once per factorisation).  With a plane
     preconditioner the turbulence equations are solved by GMRES preconditioned by the LU of
@@ -158,6 +160,8 @@ class SolverSettings:
     line_solver: str = _f("superlu", choices=("superlu", "thomas"),
                           doc="factorisation of the line stage of planes_lines: SuperLU, or block Thomas along "
                               "the ordered lines")
+    plane_precision: str = _f("double", choices=("double", "single"),
+                              doc="precision of the plane factors (GMRES stays in double precision)")
     continue_after_miss: bool = _f(False, doc="after a solve with reused factors missed its tolerance, continue "
                                               "from its iterate with the fresh factors instead of from zero")
     refactor_cfl: float = _f(0.0, lo=0.0, doc="renew reused factors once the CFL number has changed by more "

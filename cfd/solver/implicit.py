@@ -161,11 +161,16 @@ class ImplicitOperator:
         Factorisation of the line stage of ``"planes_lines"``: SuperLU of all lines, or the
         block Thomas algorithm along the ordered lines (:mod:`cfd.solver.line_order`; SuperLU
         where a line is closed or branches).
+    plane_precision : {"double", "single"}
+        Of the plane factors of ``"planes"`` and ``"planes_lines"``: "single" factorises the
+        in-plane matrix rounded to float32 (:class:`cfd.solver.planes.SingleLU`); GMRES and
+        its products stay in double precision.
     """
 
     def __init__(self, system, linear_solver="lu", gmres_tol=1e-3, refactor_every=10, reuse_tol=0.05,
                  max_refine=3, preconditioner="ilu", gmres_iterations=20, plane_axis=2, lag_matrix=False,
-                 renew_above=None, stale_iterations=None, continue_after_miss=False, line_solver="superlu"):
+                 renew_above=None, stale_iterations=None, continue_after_miss=False, line_solver="superlu",
+                 plane_precision="double"):
         if linear_solver not in ("lu", "gmres"):
             raise ValueError(f"linear_solver {linear_solver!r} not in ['gmres', 'lu']")
         if preconditioner not in PRECONDITIONERS:
@@ -211,7 +216,7 @@ class ImplicitOperator:
                     log.warning("line_solver 'thomas': a line along axis %d is closed or branches; SuperLU "
                                 "factorises the lines", plane_axis)
             self.planes = PlanePreconditioner(self.plane, len(self.comp), line, getattr(system, "nthreads", 1),
-                                              order)
+                                              order, plane_precision)
             log.info("plane preconditioner: %d planes normal to axis %d%s", int(self.plane.max()) + 1, plane_axis,
                      "" if line is None else f", {int(line.max()) + 1} lines along it")
 

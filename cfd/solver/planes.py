@@ -39,8 +39,22 @@ on the two splittings, a fixed linear operator and so a valid right
 preconditioner of GMRES.  On the same state it reached 8.4e-4 in 6 iterations
 (0.8 s against 2.6 s).
 
+Single-precision plane factors (``precision="single"``): the in-plane matrix is rounded to
+float32 and factorised by SuperLU's single-precision routines; GMRES and the products with
+the matrix stay in double precision, so only the preconditioner is perturbed (by the
+rounding, relative 6e-8 per entry).  On the coarse SACCON half span (276 480 unknowns in
+the planes, fill 36.5e6) the factorisation took 2.5-2.9 s of CPU against 3.4-3.7 s in double
+precision, and GMRES needed the same iterations to 0.05 and to 1e-3 on the 10 deg state
+(steady CFL 1000, and with the dual-time diagonal), with the same true residuals (measured
+with other jobs running).  Mixed-precision preconditioning: Arioli & Duff 2009; Higham &
+Mary 2022.
+
 References
 ----------
+M. Arioli, I. S. Duff, "Using FGMRES to obtain backward stability in mixed precision",
+Electron. Trans. Numer. Anal. 33 (2009) 31-44.
+N. J. Higham, T. Mary, "Mixed precision algorithms in numerical linear algebra", Acta
+Numer. 31 (2022) 347-414.
 Y. Saad, Iterative Methods for Sparse Linear Systems, 2nd ed., SIAM, 2003,
 Sec. 10.2 (block Jacobi preconditioners), Sec. 12.3 (multiplicative combinations
 of preconditioners) and Alg. 9.5 (right-preconditioned GMRES).
@@ -54,7 +68,7 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.csgraph as csgraph
 
-from ..numerics.lagged import factorise_symmetric as factorise
+from ..numerics.lagged import factorise_symmetric
 from .faces import slab
 from .line_order import ThomasLines
 from .threads import thread_pool
@@ -143,14 +157,34 @@ class PlaneRestriction:
         keep, indices, indptr = self._pattern
         return sp.csc_matrix((A.data[keep], indices, indptr), shape=A.shape)
 
-    def factorise(self, A, same_pattern=False, threads=1):
+    def factorise(self, A, same_pattern=False, threads=1, precision="double"):
         """LU of the in-plane part of A (see :meth:`restrict`); with ``threads`` > 1 the
-        planes are split into that many groups factorised side by side (:class:`GroupedLU`).
+        planes are split into that many groups factorised side by side (:class:`GroupedLU`);
+        ``precision`` "single": factors in float32 (:class:`SingleLU`).
         """
         B = self.restrict(A, same_pattern)
+        fac = FACTORISATIONS[precision]
         if threads > 1 and int(self.plane.max(initial=0)) >= 1:
-            return GroupedLU(B, self.plane, threads)
-        return factorise(B)
+            return GroupedLU(B, self.plane, threads, fac)
+        return fac(B)
+
+
+class SingleLU:
+    """Sparse LU of a double-precision matrix rounded to float32; ``solve`` takes and returns
+    float64 vectors (the solve itself in single precision).
+    """
+
+    def __init__(self, A):
+        self.lu = factorise_symmetric(sp.csc_matrix(A, dtype=np.float32))
+        self.shape = A.shape
+
+    def solve(self, v):
+        """``A^-1 v`` in single precision, v of shape (n,); returns float64."""
+        return self.lu.solve(np.asarray(v, dtype=np.float32)).astype(np.float64)
+
+
+FACTORISATIONS = {"double": factorise_symmetric, "single": SingleLU}
+"""Plane factorisations by precision name."""
 
 
 class GroupedLU:
@@ -168,9 +202,11 @@ class GroupedLU:
     block_of : ndarray, shape (N,)
         Block (plane or line) number of every unknown.
     threads : int
+    factorise : callable
+        ``factorise(B_group)`` returns an object with ``solve`` (default double-precision SuperLU).
     """
 
-    def __init__(self, B, block_of, threads):
+    def __init__(self, B, block_of, threads, factorise=factorise_symmetric):
         nb = int(block_of.max()) + 1
         size = np.bincount(block_of, minlength=nb)
         group = np.zeros(nb, dtype=np.int64)
@@ -235,6 +271,8 @@ class PlanePreconditioner:
     threads : int
         Worker threads of the factorisations and solves (:class:`GroupedLU`); 1: one LU
         of all planes.
+    precision : {"double", "single"}
+        Of the plane factors (module docstring); the line stage stays in double precision.
     line_order : list of ndarray, optional
         The lines' cells in line order (:func:`cfd.solver.line_order.ordered_lines`): the
         line stage is then factorised by the block Thomas algorithm
@@ -242,9 +280,12 @@ class PlanePreconditioner:
         round-off.
     """
 
-    def __init__(self, plane, block, line=None, threads=1, line_order=None):
+    def __init__(self, plane, block, line=None, threads=1, line_order=None, precision="double"):
         if not (isinstance(threads, int) and threads >= 1):
             raise ValueError(f"threads = {threads!r}: must be an integer >= 1")
+        if precision not in FACTORISATIONS:
+            raise ValueError(f"plane precision {precision!r} not in {sorted(FACTORISATIONS)}")
+        self.precision = precision
         self.plane_ids = np.asarray(plane)
         self.line_ids = None if line is None else np.asarray(line)
         self.threads = threads
@@ -257,9 +298,9 @@ class PlanePreconditioner:
 
     def scalar(self):
         """The same preconditioner for one unknown per cell (the turbulence equations)."""
-        return PlanePreconditioner(self.plane_ids, 1, self.line_ids, self.threads, self.line_order)
+        return PlanePreconditioner(self.plane_ids, 1, self.line_ids, self.threads, self.line_order, self.precision)
 
     def factorise(self, A, same_pattern=False):
         """:class:`PlaneFactors` of A (see :meth:`PlaneRestriction.restrict`)."""
-        return PlaneFactors(self._planes.factorise(A, same_pattern, self.threads),
+        return PlaneFactors(self._planes.factorise(A, same_pattern, self.threads, self.precision),
                             None if self._lines is None else self._lines.factorise(A, same_pattern, self.threads))

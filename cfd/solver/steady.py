@@ -127,7 +127,7 @@ class SteadySolver:
                                    renew_above=control.gmres_iterations // 2 if control.refactor_cfl > 0 else None,
                                    stale_iterations=control.stale_gmres_iterations or None,
                                    continue_after_miss=control.continue_after_miss,
-                                   line_solver=control.line_solver)
+                                   line_solver=control.line_solver, plane_precision=control.plane_precision)
         self.top = None
         if system.turb is not None:
             from ..turbulence.implicit import TurbulenceImplicit
