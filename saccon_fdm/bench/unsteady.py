@@ -18,7 +18,7 @@ __all__ = ["run_bench", "format_bench", "profile_bench"]
 
 
 def run_bench(steps=3, steady_iterations=400, steps_per_period=64, level="coarse", restart=None,
-              callback=None, frequency_hz=1.0, checkpoint_every=8, **inner) -> dict:
+              callback=None, frequency_hz=1.0, checkpoint_every=8, inner_solver=None, **inner) -> dict:
     """Run the benchmark; returns its figures as a dict.
 
     Parameters
@@ -30,10 +30,15 @@ def run_bench(steps=3, steady_iterations=400, steps_per_period=64, level="coarse
     checkpoint_every : int
         Checkpoint steps of the oscillation run (no file is written here): with
         ``inner_refactor_every > 0`` the factors are renewed after each of them.
+    inner_solver : dict, optional
+        :class:`cfd.solver.steady.SteadyControl` fields replacing those of the inner linear
+        solver (:func:`saccon_fdm.oscillation.run.inner_control`), e.g.
+        ``{"lag_jacobian": True, "line_solver": "thomas"}``.
     **inner
         Inner-iteration fields of :class:`saccon_fdm.oscillation.run.OscillationSettings`
         (``inner_iterations``, ``inner_refactor_every``, ...) replacing their defaults.
     """
+    import dataclasses
     import json
     from dataclasses import asdict
 
@@ -66,7 +71,7 @@ def run_bench(steps=3, steady_iterations=400, steps_per_period=64, level="coarse
     ref = steady.ref.__class__(steady.ref.area, steady.ref.length, steady.ref.span, tuple(motion.pivot))
     ctl = UnsteadyControl.from_settings(s, motion.period / steps_per_period, steps)
     d = DualTimeSolver(steady.sys, ctl, ref, steady.alpha, steady.beta, MovingGrid(steady.grid.grid, motion),
-                       inner_control(), forces_hooks=steady.forces_hooks)
+                       dataclasses.replace(inner_control(), **(inner_solver or {})), forces_hooks=steady.forces_hooks)
     steady.sys.frozen_limiter = None
     d.initialise(W)
     d.run(callback=callback, checkpoint_every=checkpoint_every)
@@ -87,7 +92,7 @@ def run_bench(steps=3, steady_iterations=400, steps_per_period=64, level="coarse
                                                                           "inner_force_tolerance", "inner_cfl",
                                                                           "inner_freeze_limiter",
                                                                           "inner_refactor_every")},
-            "checkpoint_every": checkpoint_every,
+            "checkpoint_every": checkpoint_every, "inner_solver": dict(inner_solver or {}),
             "goal_point_s": 1800.0, "goal_inner_iterations": 10}
 
 
