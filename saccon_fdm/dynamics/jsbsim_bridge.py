@@ -9,7 +9,14 @@ equator, so the local frames agree to the transport rate V / R ~ 1e-5 rad/s).
 
 Effectors: the command properties take the control values and the FCS kinematic outputs are set
 to the same values, so JSBSim's rate limits do not move them at ``run_ic()``; the turbine starts
-at the commanded thrust.  Units: JSBSim's feet and pounds are converted with
+at the commanded thrust.  The kinematic outputs are written clipped to their travel as JSBSim
+reads it from the aircraft file (:func:`kinematic_travel`): a plan sits on its effector bounds
+(and IPOPT within its tolerance beyond them), the file writes the stops to 12 digits (15 deg:
+0.261799387799 rad, 4.9e-13 below ``radians(15)``), and JSBSim's ``FGKinemat::Run`` (1.3.x),
+given an output above its last setting and an input below it, indexes its settings one past
+the end: it reads memory outside the vector and moves the effector by whatever it finds there
+(measured: the thrust-vector pitch angle at 1 deg instead of 15 deg, depending on what the
+process had allocated before).  Units: JSBSim's feet and pounds are converted with
 :data:`saccon_fdm.sim.jsbsim_session.FT` only here and in that module.
 """
 
@@ -19,11 +26,12 @@ import math
 from pathlib import Path
 
 import numpy as np
+from lxml import etree
 
 from saccon_fdm.conventions.atmosphere import G0
 from saccon_fdm.sim.jsbsim_session import FT, LBF, captured_stdout, new_fdm
 
-__all__ = ["PLANET_FILE", "R_EARTH", "write_planet", "ComparisonFDM"]
+__all__ = ["PLANET_FILE", "R_EARTH", "write_planet", "kinematic_travel", "ComparisonFDM"]
 
 PLANET_FILE = "comparison_planet.xml"
 R_EARTH = 6378137.0
@@ -42,6 +50,31 @@ def write_planet(root, gravity: float = G0, h_ref: float = 305.0) -> Path:
         '  <rotation_rate unit="RAD/SEC"> 0.0 </rotation_rate>\n'
         f'  <GM unit="M3/SEC2"> {gm!r} </GM>\n  <J2> 0.0 </J2>\n</planet>\n')
     return path
+
+
+def kinematic_travel(root, aircraft: str = "SACCON") -> dict:
+    """The travel of every FCS ``kinematic`` of the aircraft file, as JSBSim parses it.
+
+    Parameters
+    ----------
+    root : path
+        JSBSim root holding ``aircraft/<aircraft>/<aircraft>.xml``.
+    aircraft : str
+        Aircraft name.
+
+    Returns
+    -------
+    dict
+        Property that JSBSim reads back as the kinematic's current position (its first
+        ``<output>``, else its name) -> (first setting, last setting) [the property's unit].
+    """
+    tree = etree.parse(str(Path(root) / "aircraft" / aircraft / f"{aircraft}.xml"))
+    travel = {}
+    for k in tree.iter("kinematic"):
+        positions = [float(p.text) for p in k.iterfind("traverse/setting/position")]
+        outputs = k.findall("output")
+        travel[(outputs[0].text if outputs else k.get("name")).strip()] = (positions[0], positions[-1])
+    return travel
 
 
 class ComparisonFDM:
@@ -67,6 +100,7 @@ class ComparisonFDM:
             self.fdm["simulation/gravity-model"] = 0
         self.fdm.set_dt(dt)
         self.limits = limits
+        self.travel = kinematic_travel(root)
         self.radius = R_EARTH + h_ref
         self.dt = dt
 
@@ -96,7 +130,9 @@ class ComparisonFDM:
         fdm["propulsion/set-running"] = -1
         self.command(controls)
         eta_th, d_ail, eta_ps, _ = (float(c) for c in controls)
-        fdm[_TV[0]], fdm[_TV[1]], fdm[_TV[2]] = eta_th, eta_ps, math.degrees(d_ail)
+        for prop, value in zip(_TV, (eta_th, eta_ps, math.degrees(d_ail))):
+            lo, hi = self.travel[prop]
+            fdm[prop] = min(max(value, lo), hi)
         fdm.run_ic()
 
     def step(self) -> None:
