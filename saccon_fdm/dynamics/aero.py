@@ -13,6 +13,12 @@ r_hat) -> dict`` of CL, CD, CY, Cl, Cm, Cn about the model-scale MRP (thesis Eq.
   :func:`table_difference`.  CasADi interpolants extrapolate outside the breakpoints, so the
   optimiser keeps Mach, alpha and beta inside :func:`envelope_bounds`.
 
+Building a B-spline interpolant fits its coefficients (about 0.35 s for the three-dimensional
+baseline tables of the fused RANS set), and every NLP build (each refinement pass, the exact
+tables of the check, the rate derivatives moved to each CG) asks for the same tables again, so
+the interpolants are cached per process: keyed by the method, the options, the breakpoints and a
+SHA-256 of the values, a table set that changes gets new ones (:func:`interpolant_cache_info`).
+
 References
 ----------
 CasADi 3.x ``interpolant`` (``linear``; ``bspline`` with ``algorithm="not_a_knot"``):
@@ -22,7 +28,9 @@ control", Math. Prog. Comp. 11, 2019.
 
 from __future__ import annotations
 
+import hashlib
 import math
+from collections import OrderedDict
 
 import casadi as ca
 import numpy as np
@@ -30,12 +38,44 @@ import numpy as np
 from saccon_fdm.sources.base import COEFFICIENTS, AeroConditions
 from saccon_fdm.tables.model import DYNAMIC_TERMS, AeroTableModel
 
-__all__ = ["METHODS", "TableAero", "InterpolantAero", "aero_model", "envelope_bounds", "table_difference"]
+__all__ = ["METHODS", "TableAero", "InterpolantAero", "aero_model", "envelope_bounds", "table_difference",
+           "interpolant_cache_info"]
 
 METHODS = ("linear", "bspline")
 """Interpolation methods of :class:`InterpolantAero`."""
 
 _RATE_INDEX = {"p_hat": 0, "q_hat": 1, "r_hat": 2}
+
+_CACHE_SIZE = 64
+_CACHE: OrderedDict = OrderedDict()
+_CACHE_STATS = {"hits": 0, "misses": 0}
+
+
+def _interpolant(name: str, method: str, grid: list, values: np.ndarray, options: dict) -> ca.Function:
+    """``casadi.interpolant(name, method, grid, values, options)``, built once per distinct input.
+
+    A bounded least-recently-used cache (:data:`_CACHE_SIZE` entries); the key holds everything
+    the interpolant depends on, the values through their SHA-256.
+    """
+    values = np.ascontiguousarray(values, dtype=float)
+    key = (name, method, tuple(tuple(map(float, g)) for g in grid), repr(sorted(options.items())),
+           hashlib.sha256(values.tobytes()).hexdigest())
+    fun = _CACHE.get(key)
+    if fun is not None:
+        _CACHE.move_to_end(key)
+        _CACHE_STATS["hits"] += 1
+        return fun
+    _CACHE_STATS["misses"] += 1
+    fun = ca.interpolant(name, method, grid, values, options)
+    _CACHE[key] = fun
+    if len(_CACHE) > _CACHE_SIZE:
+        _CACHE.popitem(last=False)
+    return fun
+
+
+def interpolant_cache_info() -> dict:
+    """Hits, misses and size of the interpolant cache of this process."""
+    return {**_CACHE_STATS, "size": len(_CACHE)}
 
 
 def envelope_bounds(tables: AeroTableModel, margin_deg: float = 0.0) -> dict[str, tuple[float, float]]:
@@ -148,9 +188,9 @@ class InterpolantAero:
         # CasADi: first axis fastest, the outputs fastest of all
         values = np.stack([np.asarray(t.values).ravel(order="F") for t in tables], axis=1).ravel()
         if self.method == "linear":
-            return ca.interpolant(name, "linear", grid, values)
+            return _interpolant(name, "linear", grid, values, {})
         degree = [1 if len(g) < 4 or a.name == "mach" else 3 for g, a in zip(grid, axes)]
-        return ca.interpolant(name, "bspline", grid, values, {"degree": degree})
+        return _interpolant(name, "bspline", grid, values, {"degree": degree})
 
     @staticmethod
     def _evaluate(groups: list, point) -> dict:
