@@ -17,7 +17,8 @@ Building a B-spline interpolant fits its coefficients (about 0.35 s for the thre
 baseline tables of the fused RANS set), and every NLP build (each refinement pass, the exact
 tables of the check, the rate derivatives moved to each CG) asks for the same tables again, so
 the interpolants are cached per process: keyed by the method, the options, the breakpoints and a
-SHA-256 of the values, a table set that changes gets new ones (:func:`interpolant_cache_info`).
+SHA-256 of the values, a table set that changes gets new ones (:func:`interpolant_cache_info`,
+:func:`clear_interpolant_cache`).
 
 References
 ----------
@@ -30,6 +31,7 @@ from __future__ import annotations
 
 import hashlib
 import math
+import time
 from collections import OrderedDict
 
 import casadi as ca
@@ -39,23 +41,22 @@ from saccon_fdm.sources.base import COEFFICIENTS, AeroConditions
 from saccon_fdm.tables.model import DYNAMIC_TERMS, AeroTableModel
 
 __all__ = ["METHODS", "TableAero", "InterpolantAero", "aero_model", "envelope_bounds", "table_difference",
-           "interpolant_cache_info"]
+           "interpolant_cache_info", "clear_interpolant_cache"]
 
 METHODS = ("linear", "bspline")
 """Interpolation methods of :class:`InterpolantAero`."""
 
 _RATE_INDEX = {"p_hat": 0, "q_hat": 1, "r_hat": 2}
 
-_CACHE_SIZE = 64
 _CACHE: OrderedDict = OrderedDict()
-_CACHE_STATS = {"hits": 0, "misses": 0}
+_CACHE_STATS = {"hits": 0, "misses": 0, "build_cpu_s": 0.0, "max_entries": 64}
 
 
 def _interpolant(name: str, method: str, grid: list, values: np.ndarray, options: dict) -> ca.Function:
     """``casadi.interpolant(name, method, grid, values, options)``, built once per distinct input.
 
-    A bounded least-recently-used cache (:data:`_CACHE_SIZE` entries); the key holds everything
-    the interpolant depends on, the values through their SHA-256.
+    A bounded least-recently-used cache (``max_entries`` of :func:`clear_interpolant_cache`);
+    the key holds everything the interpolant depends on, the values through their SHA-256.
     """
     values = np.ascontiguousarray(values, dtype=float)
     key = (name, method, tuple(tuple(map(float, g)) for g in grid), repr(sorted(options.items())),
@@ -66,16 +67,33 @@ def _interpolant(name: str, method: str, grid: list, values: np.ndarray, options
         _CACHE_STATS["hits"] += 1
         return fun
     _CACHE_STATS["misses"] += 1
+    start = time.process_time()
     fun = ca.interpolant(name, method, grid, values, options)
+    _CACHE_STATS["build_cpu_s"] += time.process_time() - start
     _CACHE[key] = fun
-    if len(_CACHE) > _CACHE_SIZE:
+    while len(_CACHE) > _CACHE_STATS["max_entries"]:
         _CACHE.popitem(last=False)
     return fun
 
 
 def interpolant_cache_info() -> dict:
-    """Hits, misses and size of the interpolant cache of this process."""
+    """The interpolant cache of this process.
+
+    Returns
+    -------
+    dict
+        hits, misses (builds), build_cpu_s (CPU spent building [s]), max_entries and size.
+    """
     return {**_CACHE_STATS, "size": len(_CACHE)}
+
+
+def clear_interpolant_cache(max_entries: int | None = None) -> None:
+    """Empty the interpolant cache; ``max_entries`` (if given) sets its capacity (0: no caching)."""
+    _CACHE.clear()
+    if max_entries is not None:
+        if max_entries < 0:
+            raise ValueError(f"max_entries = {max_entries!r}: allowed an integer >= 0")
+        _CACHE_STATS["max_entries"] = int(max_entries)
 
 
 def envelope_bounds(tables: AeroTableModel, margin_deg: float = 0.0) -> dict[str, tuple[float, float]]:
