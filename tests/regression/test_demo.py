@@ -1,10 +1,10 @@
 """Integration: the demo runs the whole pipeline and its trims are JSBSim-consistent.
 
-The demo runs as a user runs it, ``saccon-fdm demo --out DIR``, in a process of its own: in
-the same process as the rest of the suite the pull-up plan can end differently (the
-collocation check then fails at one node), reproducibly for a given test order but not
-alone; the plan's IPOPT/MUMPS solve depends on process state left by earlier tests (the state
-is not identified).
+The demo runs as a user runs it, ``saccon-fdm demo --out DIR``, in a process of its own.  Its
+JSBSim check once failed at one node of the pull-up (a derivative of q off by 2 rad/s2),
+depending on what the process had run before: JSBSim's kinematic effector, initialised a
+round-off above its stop, read memory past its settings (docs/optimal.md, "JSBSim check:
+effectors on their stops"; guarded by tests/dynamics/test_jsbsim_stops.py).
 """
 
 from __future__ import annotations
