@@ -160,7 +160,12 @@ def saccon_control(max_iterations: int = 400, residual_drop: float = 1e-5, force
     frozen, from iteration 40, once CL, CD and Cm have settled to 1e-3 over 10 iterations
     (``freeze_limiter_after``, ``freeze_limiter_tolerance``,
     :class:`cfd.numerics.reconstruction.FrozenLimiter`); stop on a residual drop of
-    ``residual_drop`` or CL, CD, Cm steady to ``force_tolerance`` over 30 iterations.
+    ``residual_drop`` or CL, CD, Cm steady to ``force_tolerance`` over 30 iterations.  The
+    spanwise lines are factorised by the block Thomas algorithm (``line_solver="thomas"``) and
+    the planes in single precision (``plane_precision="single"``; GMRES in double precision):
+    on the coarse 10 deg case 93 iterations and 367 s of CPU against 94 and 453 s with SuperLU
+    lines and double-precision planes, run side by side, the forces within 1.4e-6 of each other
+    and the peak memory 1538 MiB against 2039 MiB (docs/performance.md).
 
     Why these values (measured on the coarse half span at alpha 10 deg): with CFL 20 the friction
     drag was still falling after 150 iterations; with CFL 100 it reaches its level in about
@@ -188,6 +193,7 @@ def saccon_control(max_iterations: int = 400, residual_drop: float = 1e-5, force
                 residual_drop=residual_drop, force_tolerance=force_tolerance, force_window=30,
                 stop_on="either" if force_tolerance > 0 else "residual", linear_solver="gmres",
                 preconditioner="planes_lines", gmres_tol=0.05, gmres_iterations=20, refactor_every=2,
+                line_solver="thomas", plane_precision="single",
                 max_update=0.2, max_retries=4, matrix_free=False, local_cfl=True, local_cfl_floor=1e-2,
                 local_first_order=0.0, freeze_limiter_after=40, freeze_limiter_tolerance=1e-3)
     base.update(kw)
