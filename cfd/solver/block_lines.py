@@ -37,7 +37,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-__all__ = ["block_lines", "LineFactors", "LineSweeps", "LineSweepPreconditioner"]
+__all__ = ["block_lines", "LinePositions", "LineFactors", "LineSweeps", "LineSweepPreconditioner"]
 
 
 def block_lines(system, gpad, axis):
@@ -65,7 +65,7 @@ def block_lines(system, gpad, axis):
     return [np.concatenate(v) for _, v in sorted(groups.items())]
 
 
-class _Positions:
+class LinePositions:
     """Positions in the data array of a CSC matrix of fixed pattern of the ``nb x nb`` blocks
     that couple each line cell with itself and with its line neighbours.
     """
@@ -191,6 +191,6 @@ class LineSweepPreconditioner:
     def factorise(self, A, same_pattern=False):
         """:class:`LineSweeps` of the CSC matrix A (``same_pattern``: the pattern of the previous call)."""
         if not (same_pattern and self._pos is not None and self._pos[0].nnz == A.nnz):
-            self._pos = [_Positions(A, lines, self.block) for lines in self.lines]
+            self._pos = [LinePositions(A, lines, self.block) for lines in self.lines]
         return LineSweeps([LineFactors(lines, pos.blocks(A), self.block, self.sys.ncells)
                            for lines, pos in zip(self.lines, self._pos)])

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .block_lines import LineFactors, _Positions
+from .block_lines import LineFactors, LinePositions
 from .faces import slab
 
 __all__ = ["ordered_lines", "walk_lines", "ThomasLines"]
@@ -143,5 +143,5 @@ class ThomasLines:
         ``threads`` is accepted for the interface of :class:`cfd.solver.planes.PlaneRestriction`.
         """
         if not (same_pattern and self._pos is not None and self._pos.nnz == A.nnz):
-            self._pos = _Positions(A, self.lines, self.block)
+            self._pos = LinePositions(A, self.lines, self.block)
         return LineFactors(self.lines, self._pos.blocks(A), self.block, self.ncells)
