@@ -23,6 +23,8 @@ from ..turbulence.base import BlockFields
 from ..turbulence.wall_distance import wall_distance
 from .faces import slab
 
+SLAB_CELLS = 16384  # cells per call of the model's evaluate (8k-34k measured alike, one 101k call 1.5x slower)
+
 
 class TurbulenceCoupling:
     """Turbulence fields and terms of one :class:`cfd.solver.system.FlowSystem`.
@@ -100,13 +102,10 @@ class TurbulenceCoupling:
             mu = gas.viscosity(gas.temperature(w[0], w[4]), xp)
             f = BlockFields(w[0], mu, w[5:], grads[b][0:3, :, 2:-2, 2:-2, 2:-2], G[:n], G[n], self.wall_d[b],
                             gas.reynolds)
-            t = self.model.evaluate(f)
             self.fields[b] = f
-            self.mu_t[b][inner] = t.mu_t
-            self.diffusivity[b][(slice(None), *inner)] = t.diffusivity
             self.gradients[b] = grads[b][4:4 + n]
-            self.source[b], self.jacobian[b], self.cell_diffusivity[b] = t.source, t.jacobian, t.cell_diffusivity
-            if t.cell_diffusivity is not None and self.laplacian[b] is None:
+            self._evaluate_slabs(b, f)
+            if self.cell_diffusivity[b] is not None and self.laplacian[b] is None:
                 self.laplacian[b] = xp.zeros((n,) + tuple(s.cell_shapes[b]))
         for bc in s.bcs:
             b = bc.patch.block
@@ -116,6 +115,36 @@ class TurbulenceCoupling:
                 self.diffusivity[b][bc.gi[layer]] = self.diffusivity[b][bc.ii[layer]]
         s.exchange([x[None] for x in self.mu_t])
         s.exchange(self.diffusivity)
+
+    def _evaluate_slabs(self, b, f):
+        """The model's terms on block ``b`` (fields ``f``), evaluated on slabs of whole
+        i-planes of about :data:`SLAB_CELLS` cells: the model's pointwise temporaries then
+        stay in the CPU cache (1.5x faster than one call on a 101 376-cell block, the same
+        numbers bit for bit: every term is a pointwise function of the cell's fields).
+        ``mu_t`` and the diffusivities go straight into the padded arrays; the sources,
+        their Jacobians and the cell diffusivities into new (n, nI, nJ, nK) arrays.
+        """
+        xp = self.system.xp
+        nI, nJ, nK = f.rho.shape
+        step = max(1, SLAB_CELLS // (nJ * nK))
+        mu_t = self.mu_t[b][2:-2, 2:-2, 2:-2]
+        D = self.diffusivity[b][:, 2:-2, 2:-2, 2:-2]
+        src = jac = E = None
+        for i0 in range(0, nI, step):
+            i = slice(i0, min(nI, i0 + step))
+            t = self.model.evaluate(BlockFields(f.rho[i], f.mu[i], f.phi[:, i], f.grad_u[:, :, i], f.grad_phi[:, :, i],
+                                                f.grad_rho[:, i], f.d[i], f.reynolds))
+            if src is None:
+                src, jac = xp.empty((t.source.shape[0],) + f.rho.shape), xp.empty((t.jacobian.shape[0],) + f.rho.shape)
+                if t.cell_diffusivity is not None:
+                    E = xp.empty((t.cell_diffusivity.shape[0],) + f.rho.shape)
+            mu_t[i] = t.mu_t
+            D[:, i] = t.diffusivity
+            src[:, i] = t.source
+            jac[:, i] = t.jacobian
+            if E is not None:
+                E[:, i] = t.cell_diffusivity
+        self.source[b], self.jacobian[b], self.cell_diffusivity[b] = src, jac, E
 
     def diffusion_flux(self, b, d, ch, Wd, lo, hi, ws):
         """Diffusive flux ``D_f / Re (grad phi)_f . S`` of the turbulence variables on a

@@ -72,8 +72,12 @@ from ..grid.metrics import BlockMetrics, cell_centres
 #: Boundary types treated as walls (the registry's classes with ``is_wall``).
 WALL_TYPES = frozenset(name for name, cls in BCS.items() if getattr(cls, "is_wall", False))
 
-_CHUNK_PAIRS = 400_000  # (cells x candidates) evaluated at once, bounds the memory (~100 MB)
-_CHUNK_BALL = 20_000    # cells per ball query in the exact refinement
+# Chunk sizes bound the memory, not the result (every cell's distance is computed alike in any
+# chunk).  NACA 0012 225x65 (14 336 cells), traced peak and CPU time of the wall distance:
+# 400 000 / 20 000: 224 MiB, 2.0 s; 50 000 / 2 000: 36 MiB, 1.6 s (the ball query's per-cell
+# Python lists of 20 000 cells alone held about 70 MiB).
+_CHUNK_PAIRS = 50_000   # (cells x candidates) evaluated at once (about 20 arrays of 3 x 8 bytes each)
+_CHUNK_BALL = 2_000     # cells per ball query in the exact refinement
 
 
 def _parse(spec):
