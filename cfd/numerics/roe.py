@@ -96,17 +96,8 @@ class StagnationSensor:
         w = xp.add(pL, pR, out=out)
         w *= 0.5 * scale
         w -= (self.p_inf + self.cp_on * self.q_inf) * scale
-        return xp.clip(w, 0.0, 1.0, out=w)
-
-
-class _Buffers:
-    """Named work buffers of one face shape (``roe_*`` in a :class:`Workspace`)."""
-
-    def __init__(self, ws, shape):
-        self.ws, self.shape = ws, tuple(shape)
-
-    def __call__(self, name, k=None):
-        return self.ws.get("roe_" + name, self.shape if k is None else (k,) + self.shape)
+        xp.maximum(w, 0.0, out=w)                              # clip to [0, 1] (np.clip is slower)
+        return xp.minimum(w, 1.0, out=w)
 
 
 def _dot3(xp, a, b, res):
@@ -448,7 +439,7 @@ def roe_state(qL, qR, nx, ny, nz, vgn, gamma, entropy_fix, low_mach, xp=np, mach
     """
     shp = np.broadcast_shapes(np.shape(qL[0]), np.shape(nx), np.shape(ny), np.shape(nz))
     n = xp.stack(xp.broadcast_arrays(*(xp.asarray(a, dtype=float) for a in (nx, ny, nz))))
-    B = _Buffers(Workspace(xp), shp)
+    B = Workspace(xp).buffers("roe_", tuple(shp))
     av = roe_averages(qL, qR, n, vgn, gamma, xp, B)
     kin = None if grid_velocity is None else relative_kinetic_energies(qL, qR, grid_velocity, xp, B)
     l1, l2, l3, z = roe_eigenvalues(av, qL[4], qR[4], gamma, entropy_fix, low_mach, mach_cut, linear_fix, xp, B,
@@ -462,7 +453,7 @@ def roe_dissipation(st: RoeState, drho, du, dv, dw, dp, xp=np):
     the wave strengths of stage 3 of :func:`roe_flux`.
     """
     shp = np.shape(st.c)
-    B = _Buffers(Workspace(xp), shp)
+    B = Workspace(xp).buffers("roe_", tuple(shp))
     U = xp.stack([st.u, st.v, st.w])
     n = xp.stack([st.nx, st.ny, st.nz])
     ic = xp.divide(1.0, st.c)
@@ -528,7 +519,7 @@ def roe_flux(qL, qR, S, area, vg=None, gamma=1.4, entropy_fix=0.1, low_mach=True
     ndarray, shape (nvar, ...)
         Flux through each face [per unit time], positive from left to right.
     """
-    B = _Buffers(Workspace(xp) if work is None else work, qL.shape[1:])
+    B = (Workspace(xp) if work is None else work).buffers("roe_", qL.shape[1:])
     n = S / area if normal is None else normal
     ha = 0.5 * area if half_area is None else half_area
     vgn = None if vg is None else vg / xp.where(area > 0, area, 1.0)   # collapsed faces: vg = 0

@@ -156,8 +156,7 @@ def viscous_flux_faces(wL, wR, phiL, phiR, gL, gR, S, d, d_s, d_inv, gas, mu_t=N
     shp = S.shape[1:]
     f = xp.empty((5,) + shp) if out is None else out
 
-    def B(name, *k):
-        return ws.get("visc_" + name, k + shp)
+    B = ws.buffers("visc_", shp)
 
     def ein(spec, a, b, res):
         return einsum_into(xp, spec, a, b, res)

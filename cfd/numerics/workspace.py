@@ -27,6 +27,7 @@ class Workspace:
         self.xp = xp
         self._pool = {}
         self._views = {}
+        self._buffers = {}
 
     def get(self, name, shape):
         """Contiguous array of ``shape`` (contents undefined) stored under ``name``."""
@@ -39,9 +40,20 @@ class Workspace:
             buf = self.xp.empty(size)
             self._pool[name] = buf
             self._views = {k: x for k, x in self._views.items() if k[0] != name}
+            self._buffers.clear()
         v = buf[:size].reshape(shape)
         self._views[(name, shape)] = v
         return v
+
+    def buffers(self, prefix, shape):
+        """The :class:`Buffers` of ``shape`` whose names start with ``prefix`` (one object per
+        prefix and shape, kept until a buffer of this workspace grows).
+        """
+        key = (prefix, shape)
+        acc = self._buffers.get(key)
+        if acc is None:
+            acc = self._buffers[key] = Buffers(self, prefix, tuple(shape))
+        return acc
 
     @property
     def nbytes(self):
@@ -57,3 +69,25 @@ def einsum_into(xp, spec, a, b, out):
         return np.einsum(spec, a, b, out=out)
     out[...] = xp.einsum(spec, a, b)
     return out
+
+
+class Buffers:
+    """Work buffers of one trailing shape: ``B(name, *lead)`` is ``ws.get(prefix + name, lead +
+    shape)``, remembered by name, so that a kernel's repeated requests cost a dictionary
+    look-up by a string instead of building and hashing the full key (``Workspace.get`` cost
+    about 3 us a call, 3400 calls per SST residual on the 101 376-cell benchmark grid).
+    """
+
+    __slots__ = ("ws", "prefix", "shape", "_views")
+
+    def __init__(self, ws, prefix, shape):
+        self.ws, self.prefix, self.shape = ws, prefix, shape
+        self._views = {}
+
+    def __call__(self, name, *lead):
+        """Contiguous array of shape ``lead + shape`` (contents undefined) stored as ``prefix + name``."""
+        key = (name, *lead) if lead else name
+        v = self._views.get(key)
+        if v is None:
+            v = self._views[key] = self.ws.get(self.prefix + name, lead + self.shape)
+        return v

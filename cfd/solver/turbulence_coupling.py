@@ -169,32 +169,35 @@ class TurbulenceCoupling:
         fs = ch.ha.shape
         Gt = self.gradients[b][(slice(None), slice(None), *ch.w[1:])]
         Dt = self.diffusivity[b][ch.w]
-        gs = ws.get("turb_gs", (n, 3) + fs)
+        B = ws.buffers("turb_", fs)
+        gs = B("gs", n, 3)
         xp.add(Gt[(slice(None), *lo)], Gt[(slice(None), *hi)], out=gs)           # 2 avg
         # (grad phi)_f . S = (phi_R - phi_L) d.S/|d|^2 + avg . (S - d d.S/|d|^2): two-point part
         # plus the non-orthogonal correction, limited to a fraction of the first (Jasak 1996,
         # Sec. 3.3.1.3, OpenFOAM's "limited" Laplacian): across a skewed face next to a wall the
         # averaged cell gradients of omega (~1e12) would otherwise swamp the two-point flux
-        gS = ws.get("turb_gS", (n,) + fs)
+        gS = B("gS", n)
         einsum_into(xp, "vj...,j...->v...", gs, ch.S, gS)                        # 2 avg . S
-        gd = ws.get("turb_corr", (n,) + fs)
+        gd = B("corr", n)
         einsum_into(xp, "vj...,j...->v...", gs, ch.d, gd)                        # 2 avg . d
         gd *= ch.d_s
         gS -= gd                                                                 # 2 non-orthogonal part
-        t = ws.get("turb_t", (n,) + fs)
+        t = B("t", n)
         xp.subtract(Wd[hi][5:], Wd[lo][5:], out=t)
         t *= 2.0
         t *= ch.d_s                                                              # 2 two-point part
         lim = s.numerics.nonorthogonal_limit
         if lim is not None:
-            bound = ws.get("turb_lim", (n,) + fs)
+            bound = B("lim", n)
             xp.abs(t, out=bound)
             bound *= lim
-            xp.clip(gS, -bound, bound, out=gS)
+            xp.minimum(gS, bound, out=gS)                # clip(gS, -bound, bound): np.clip is 4x slower
+            xp.negative(bound, out=bound)
+            xp.maximum(gS, bound, out=gS)
         gS += t
         lap = self.laplacian[b]
         if lap is not None:
-            g = ws.get("turb_g", (n,) + fs)
+            g = B("g", n)
             xp.multiply(gS, 0.5 / re, out=g)
             Lc = lap[ch.r]
             if d == 0:
@@ -202,7 +205,7 @@ class TurbulenceCoupling:
             else:
                 Lc += g[slab(4, 1 + d, 1, None)]
                 Lc -= g[slab(4, 1 + d, 0, -1)]
-        Df = ws.get("turb_Df", (n,) + fs)
+        Df = B("Df", n)
         xp.add(Dt[lo], Dt[hi], out=Df)
         Df *= 0.25 / re
         gS *= Df
