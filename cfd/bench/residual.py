@@ -24,6 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
+GOAL_CELLS_PER_S = 2e6  # the SST residual's throughput goal on one thread [cells/s]
+
 
 def residual_throughput(n=(48, 48, 44), repeats=5, *, threads=1, cases=("inviscid", "viscous", "sst")):
     """{case: (cells, mean s, best s, cells/s at the mean, peak bytes/cell, mean CPU s)} for the cases
@@ -138,6 +140,11 @@ def main(argv=None):
             print(f"residual ({k:9s}, {nt} thread{'s' if nt > 1 else ''}): {n} cells, {dt * 1e3:.1f} ms per "
                   f"evaluation (best {best * 1e3:.1f}, CPU {cpu * 1e3:.1f}), {rate:.3e} cells/s, "
                   f"peak memory {mem:.0f} B/cell")
+            if k == "sst":
+                cpu_rate = n / cpu
+                print(f"goal: residual with viscous fluxes and a turbulence model >= {GOAL_CELLS_PER_S:.1e} cells/s "
+                      f"per thread; measured {cpu_rate:.2e} cells/s of CPU time with {nt} thread(s): "
+                      f"{'met' if cpu_rate >= GOAL_CELLS_PER_S else 'not met'}")
     nts = tuple(int(x) for x in args.threads.split(","))
     if len(nts) > 1:
         print(f"residual with threads {nts}: largest difference from {nts[0]} thread(s) "
