@@ -74,8 +74,8 @@ def einsum_into(xp, spec, a, b, out):
 class Buffers:
     """Work buffers of one trailing shape: ``B(name, *lead)`` is ``ws.get(prefix + name, lead +
     shape)``, remembered by name, so that a kernel's repeated requests cost a dictionary
-    look-up by a string instead of building and hashing the full key (``Workspace.get`` cost
-    about 3 us a call, 3400 calls per SST residual on the 101 376-cell benchmark grid).
+    look-up by a string instead of building and hashing the full ``(name, shape)`` key (3400
+    requests per SST residual on the 101 376-cell benchmark grid).
     """
 
     __slots__ = ("ws", "prefix", "shape", "_views")
