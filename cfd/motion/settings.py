@@ -45,6 +45,9 @@ class InnerIterationSettings:
     inner_residual_drop: float = _f(1e-3, lo=0.0, lo_open=True, hi=1.0,
                                     doc="residual drop of a converged step (from its first inner iteration)")
     inner_force_tolerance: float = _f(1e-5, lo=0.0, doc="change of CL, CD, Cm between inner iterations; 0 = off")
+    inner_force_after_drop: float = _f(0.5, lo=0.0, lo_open=True,
+                                       doc="the force-change test counts only once the step's residual drop is at "
+                                           "most this (a value >= divergence_growth: the force test alone)")
     inner_cfl: float = _f(1e3, lo=0.0, lo_open=True, doc="pseudo-time CFL number (the largest, with a ramp)")
     inner_cfl_start: float = _f(0.0, lo=0.0, doc="pseudo CFL of each step's first inner iteration; 0 = inner_cfl")
     inner_cfl_growth: float = _f(1.0, lo=1.0, doc="growth of the pseudo CFL per inner iteration")

@@ -23,8 +23,12 @@ checkpointed).
 
 Inner convergence per step: the largest residual drop over the equations below
 ``inner_residual_drop`` (relative to the first inner iteration of the step), or the
-change of CL, CD and Cm between two inner iterations below ``inner_force_tolerance``,
-or ``inner_iterations`` (the cap).  Each step records the iterations, the final drop and
+change of CL, CD and Cm between two inner iterations below ``inner_force_tolerance``
+once the residual drop is at most ``inner_force_after_drop`` (default 0.5: the force test
+alone ends a step where the motion is slow, e.g. at the top of a pitch stroke, after a few
+inner iterations that have not reduced the residual at all, because the forces move slowly
+with the iterate, not because they have converged), or ``inner_iterations`` (the cap).
+Each step records the iterations, the final drop and
 force change, whether it converged, its CPU time and the factorisations it made.
 
 Factor reuse.  With ``inner_refactor_every = 0`` the linear-solver factors (mean flow and
@@ -124,6 +128,13 @@ class _InnerSolver(SteadySolver):
 
     src = None          # (ncells, nvar): (a0 V^n U^n + am V^{n-1} U^{n-1}) / dt
     pose = None
+    force_after_drop = np.inf   # the force-change test counts only at a residual drop at most this
+
+    def _forces_settled(self, tolerance, window):
+        # the steady controller's force test, counted only once the step's residual has dropped enough
+        if self.history.residuals and self.residual_drop > self.force_after_drop:
+            return False
+        return super()._forces_settled(tolerance, window)
 
     def _evaluate(self):
         s = self.sys
@@ -181,6 +192,7 @@ class DualTimeSolver:
         if control.inner_refactor_every > 0:
             ic = dataclasses.replace(ic, refactor_every=control.inner_refactor_every)
         self.inner = _InnerSolver(system, ic, reference, alpha, beta, forces_hooks)
+        self.inner.force_after_drop = control.inner_force_after_drop
         self.W = None            # W^n (padded primitives)
         self.W_old = None        # W^{n-1} (None before the first step)
         self.time = 0.0

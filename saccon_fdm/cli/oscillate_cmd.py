@@ -4,7 +4,7 @@ r"""``saccon-fdm cfd oscillate``: one SACCON forced oscillation by time-accurate
 
     saccon-fdm cfd oscillate --mode pitch|roll|yaw --alpha0 DEG --amplitude DEG (--frequency HZ | --k K) \
         --mach M [--pivot X] [--level coarse] [--periods N] [--steps-per-period N] \
-        [--inner-iterations N] [--inner-residual-drop D] [--inner-force-tolerance F] \
+        [--inner-iterations N] [--inner-residual-drop D] [--inner-force-tolerance F] [--inner-force-after-drop D] \
         [--inner-refactor-every N] [--checkpoint-every N] --out DIR [--json]
 
 Prints one line per physical step and, last, the summary (JSON with ``--json``): mode,
@@ -44,6 +44,9 @@ def oscillate_parser() -> argparse.ArgumentParser:
                    help="inner residual drop of a converged step (default: that of the settings)")
     p.add_argument("--inner-force-tolerance", type=float, default=None,
                    help="change of CL, CD, Cm between inner iterations of a converged step (default: the settings')")
+    p.add_argument("--inner-force-after-drop", type=float, default=None,
+                   help="the force-change test counts only once the step's residual drop is at most this "
+                        "(default: the settings', 0.5)")
     p.add_argument("--inner-refactor-every", type=int, default=None,
                    help="inner iterations one set of linear-solver factors serves across steps (0 = fresh every "
                         "step; default: the settings')")
@@ -72,7 +75,7 @@ def oscillate(argv) -> int:
                                 config=a.config, level=a.level, periods=a.periods,
                                 steps_per_period=a.steps_per_period,
                                 **_given(a, "inner_iterations", "inner_residual_drop", "inner_force_tolerance",
-                                         "inner_refactor_every", "checkpoint_every"))
+                                         "inner_force_after_drop", "inner_refactor_every", "checkpoint_every"))
     except ValueError as e:
         print(f"saccon-fdm cfd oscillate: {e}", file=sys.stderr)
         return 2
