@@ -3,7 +3,7 @@ r"""``saccon-fdm cfd oscillate``: one SACCON forced oscillation by time-accurate
 ::
 
     saccon-fdm cfd oscillate --mode pitch|roll|yaw --alpha0 DEG --amplitude DEG (--frequency HZ | --k K) \
-        --mach M [--pivot X] [--level coarse] [--periods N] [--steps-per-period N] \
+        --mach M [--pivot X] [--cg X] [--level coarse] [--periods N] [--steps-per-period N] \
         [--inner-iterations N] [--inner-residual-drop D] [--inner-force-tolerance F] [--inner-force-after-drop D] \
         [--inner-refactor-every N] [--checkpoint-every N] --out DIR [--json]
 
@@ -34,6 +34,8 @@ def oscillate_parser() -> argparse.ArgumentParser:
     p.add_argument("--mach", type=float, required=True)
     p.add_argument("--reynolds", type=float, default=1.6e6, help="Reynolds number on c_ref (default 1.6e6)")
     p.add_argument("--pivot", type=float, default=None, help="x of the rotation axis [m] (default the MRP)")
+    p.add_argument("--cg", type=float, default=None,
+                   help="x of the CG [m]: the summary also gives the derivatives about it (about_cg)")
     p.add_argument("--level", default="coarse")
     p.add_argument("--config", default="sle")
     p.add_argument("--periods", type=int, default=3)
@@ -72,7 +74,7 @@ def oscillate(argv) -> int:
     try:
         s = OscillationSettings(mode=a.mode, alpha0_deg=a.alpha0, amplitude_deg=a.amplitude, k=a.k or 0.0,
                                 frequency_hz=a.frequency or 0.0, mach=a.mach, reynolds=a.reynolds, pivot_x=a.pivot,
-                                config=a.config, level=a.level, periods=a.periods,
+                                cg_x=a.cg, config=a.config, level=a.level, periods=a.periods,
                                 steps_per_period=a.steps_per_period,
                                 **_given(a, "inner_iterations", "inner_residual_drop", "inner_force_tolerance",
                                          "inner_force_after_drop", "inner_refactor_every", "checkpoint_every"))

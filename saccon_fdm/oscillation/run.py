@@ -14,10 +14,12 @@ unit is 1 m / V_inf; ``k = omega l_ref / (2 V_inf)`` with l_ref = c_ref (pitch) 
 (roll, yaw); a frequency in Hz is converted with ``V_inf = M sqrt(gamma R T)`` at
 ``temperature_k``: ``k = pi f l_ref / V_inf``.
 
-Derivatives reported (combined, thesis Eq. 5.1): pitch ``CLq_bar``, ``Cmq_bar`` (and the
-in-phase ``CLa_bar``, ``Cma_bar``); roll ``Clp_bar``, ``Cnp_bar``, ``CYp_bar`` (with their
-beta-dot parts: the roll about the body x axis at alpha0 changes beta); yaw ``Clr_bar``,
-``Cnr_bar``, ``CYr_bar``.
+Derivatives reported (combined, thesis Eq. 5.1), for rotations and moments about the pivot:
+pitch ``CLq_bar``, ``Cmq_bar`` (and the in-phase ``CLa_bar``, ``Cma_bar``); roll ``Clp_bar``,
+``Cnp_bar``, ``CYp_bar`` (with their beta-dot parts: the roll about the body x axis at alpha0
+changes beta); yaw ``Clr_bar``, ``Cnr_bar``, ``CYr_bar``.  A run about another pivot than the
+MRP also gives them about the MRP (``about_mrp``), and with ``cg_x`` about the CG
+(``about_cg``), by the quasi-steady transfer of :mod:`saccon_fdm.oscillation.pivot`.
 """
 from __future__ import annotations
 
@@ -57,6 +59,8 @@ class OscillationSettings(InnerIterationSettings):
     mach: float = setting(0.1743, lo=0.05, hi=0.6)
     reynolds: float = setting(1.6e6, lo=1e4, hi=1e9, doc="Reynolds number on c_ref")
     pivot_x: float | None = setting(None, doc="x of the rotation axis [m]; None = the MRP")
+    cg_x: float | None = setting(None, doc="x of the CG [m]; the summary also gives the derivatives for rotations "
+                                           "and moments about it (quasi-steady transfer)")
     config: str = "sle"
     level: str = "coarse"
     model: str = "bsl"
@@ -107,32 +111,78 @@ def build(settings: OscillationSettings):
     return steady, motion
 
 
-def derivatives_from_history(h: dict, settings: OscillationSettings, omega: float) -> dict:
+def method_derivatives(h: dict, settings: OscillationSettings, omega: float) -> dict:
+    """The combined derivatives of the last period by the three methods: ``{"CLq_bar": {method: value}, ...,
+    "CLa_bar": {"lrm": ..., "fourier": ...}, ...}`` (pitch; the rates and coefficients of :data:`MODES`).
+    """
+    rate, coeffs, _ = MODES[settings.mode]
+    A = math.radians(settings.amplitude_deg)
+    k = settings.reduced_frequency
+    out = {}
+    for c in coeffs:
+        d = dynamic_derivatives(h["time"], h[c], A, omega, k)
+        out[f"{c}{rate}_bar"] = {"single_point": d["single_point"], "lrm": d["lrm"][1], "fourier": d["fourier"][1]}
+        out[f"{c}a_bar"] = {"lrm": d["lrm"][0], "fourier": d["fourier"][0]}
+    return out
+
+
+def periodicity(t, y, period: float) -> float:
+    """Largest difference between the last period's samples and those one period earlier, over the
+    last period's amplitude (half its range); samples matched in time, so the two periods may have
+    different steps (a branched run).  NaN without a previous period.
+    """
+    t, y = np.asarray(t, float), np.asarray(y, float)
+    eps = 1e-9 * period
+    last = t > t[-1] - period + eps                  # the half-open periods (t_end - T, t_end] and the one before
+    prev = (t > t[-1] - 2 * period + eps) & (t <= t[-1] - period + eps)
+    if t[-1] - t[0] < 2 * period - eps or prev.sum() < 2:
+        return float("nan")
+    amp = 0.5 * (y[last].max() - y[last].min())
+    shifted = np.interp(t[prev] + period, t[last], y[last])      # exact where the samples line up
+    return float(np.abs(shifted - y[prev]).max() / amp) if amp > 0 else 0.0
+
+
+def derivatives_from_history(h: dict, settings: OscillationSettings, omega: float, points=None) -> dict:
     """Derivatives of the last period by the three methods, and the periodicity measure.
 
     Parameters
     ----------
     h : dict of ndarray
-        History columns (``time`` and the coefficients).
+        History columns (``time`` and the coefficients; ``CX``, ``CY_body``, ``CZ`` with ``points``).
     omega : float
         Angular frequency [V_inf / m].
+    points : dict, optional
+        ``{name: x}`` [m]: the derivatives also for rotations and moments about these points
+        (:func:`saccon_fdm.oscillation.pivot.derivatives_about`), returned under ``"about"``.
     """
-    rate, coeffs, _ = MODES[settings.mode]
-    A = math.radians(settings.amplitude_deg)
-    k = settings.reduced_frequency
-    out, per = {}, {}
-    n = settings.steps_per_period
-    for c in coeffs:
-        d = dynamic_derivatives(h["time"], h[c], A, omega, k)
-        name = f"{c}{rate}_bar"
-        out[name] = {"single_point": d["single_point"], "lrm": d["lrm"][1], "fourier": d["fourier"][1]}
-        out[f"{c}a_bar"] = {"lrm": d["lrm"][0], "fourier": d["fourier"][0]}
-        y = np.asarray(h[c])
-        if y.size >= 2 * n + 1:
-            amp = 0.5 * (y[-n:].max() - y[-n:].min())
-            per[c] = float(np.abs(y[-n:] - y[-2 * n:-n]).max() / amp) if amp > 0 else 0.0
-    return {"derivatives": out, "periodicity": per,
-            "periodic": bool(per) and all(v < 0.01 for v in per.values())}
+    from .pivot import derivatives_about
+
+    out = method_derivatives(h, settings, omega)
+    T = 2 * math.pi / omega
+    per = {}
+    for c in MODES[settings.mode][1]:
+        v = periodicity(h["time"], h[c], T)
+        if math.isfinite(v):
+            per[c] = v
+    res = {"derivatives": out, "periodicity": per, "periodic": bool(per) and all(v < 0.01 for v in per.values())}
+    if points:
+        res["about"] = {name: derivatives_about(h, settings, omega, x, lambda hh: method_derivatives(hh, settings,
+                                                                                                    omega))
+                        for name, x in points.items()}
+    return res
+
+
+def summary_points(settings: OscillationSettings) -> dict:
+    """The points whose derivatives a run's summary adds (:mod:`saccon_fdm.oscillation.pivot`): the MRP
+    (the tables' rate centre) when the run rotates about another pivot, and the CG when ``cg_x`` is given.
+    """
+    from saccon_fdm.rans.case import MRP
+    pts = {}
+    if settings.pivot_x is not None and not math.isclose(float(settings.pivot_x), MRP[0], abs_tol=1e-9):
+        pts["mrp"] = MRP[0]
+    if settings.cg_x is not None:
+        pts["cg"] = float(settings.cg_x)
+    return pts
 
 
 def inner_control():
@@ -204,11 +254,12 @@ def run_oscillation(settings: OscillationSettings, out_dir, callback=None) -> di
         if solver.records:
             write_history(out / "history.csv", solver.records, prov)
     h = read_history(out / "history.csv")
-    res = derivatives_from_history(h, settings, motion.omega)
+    res = derivatives_from_history(h, settings, motion.omega, summary_points(settings))
     it = h["inner_iterations"]
     summary = {"mode": settings.mode, "alpha0_deg": settings.alpha0_deg, "k": settings.reduced_frequency,
                "periodic": res["periodic"], "periodicity": res["periodicity"], "periods": settings.periods,
                "steps": int(solver.step), "mean_inner_iterations": float(it.mean()),
-               "wall_time_s": time.perf_counter() - t0, **res["derivatives"], "settings": asdict(settings)}
+               "wall_time_s": time.perf_counter() - t0, **res["derivatives"],
+               **{f"about_{name}": d for name, d in res.get("about", {}).items()}, "settings": asdict(settings)}
     (out / "derivatives.json").write_text(json.dumps(summary, indent=1))
     return summary

@@ -20,7 +20,10 @@ The combined derivative of a forced oscillation about the MRP is the derivative 
 to the non-dimensional rate of the tables (``q c_ref / 2V`` for pitch, ``p b_ref / 2V`` and
 ``r b_ref / 2V`` for roll and yaw: the reduced frequency of the runs uses the same lengths),
 with the alpha-dot (beta-dot) part included, as the thesis's tables hold them.  The tables'
-rate derivatives are about the MRP, so every run must rotate about the MRP.
+rate derivatives are about the MRP: a run about another pivot (the thesis rotated about the CG)
+gives its derivatives moved to the MRP by the quasi-steady transfer of
+:mod:`saccon_fdm.oscillation.pivot` (``about_mrp`` of its summary), and its points record the
+pivot and ``rate_centre = "moved to the MRP (quasi-steady)"``.
 
 References
 ----------
@@ -70,11 +73,19 @@ def read_run(directory) -> dict:
     return run
 
 
-def _check_pivot(run, where, mrp_x):
+def _about_mrp(run, where, mrp_x):
+    """The run's derivatives for rotations and moments about the MRP: its own (a run about the MRP) or
+    the quasi-steady transfer its summary holds (``about_mrp``, :mod:`saccon_fdm.oscillation.pivot`);
+    also the pivot [m] (None: the MRP).
+    """
     px = run["settings"].get("pivot_x")
-    if px is not None and not math.isclose(float(px), mrp_x, abs_tol=1e-9):
-        raise ValueError(f"{where}: pivot_x = {px!r} m: the tables' rate derivatives are about the MRP "
-                         f"(x = {mrp_x:g} m); rerun the oscillation about the MRP (no --pivot)")
+    if px is None or math.isclose(float(px), mrp_x, abs_tol=1e-9):
+        return run, None
+    moved = run.get("about_mrp")
+    if not isinstance(moved, dict) or not math.isclose(float(moved.get("x", math.nan)), mrp_x, abs_tol=1e-9):
+        raise ValueError(f"{where}: pivot_x = {px!r} m and no derivatives about the MRP (x = {mrp_x:g} m) in its "
+                         f"summary; rerun 'saccon-fdm cfd oscillate' on it (the summary then gives about_mrp)")
+    return moved, float(px)
 
 
 def cfd_points(runs: dict, method: str = "fourier", mrp_x: float = 0.6) -> dict:
@@ -86,24 +97,25 @@ def cfd_points(runs: dict, method: str = "fourier", mrp_x: float = 0.6) -> dict:
         ``{name: summary}`` (:func:`read_run`).
     method : {"fourier", "lrm", "single_point"}
     mrp_x : float
-        Moment reference point of the tables [m, model scale]; runs about another pivot are refused.
+        Moment reference point of the tables [m, model scale]; a run about another pivot gives its
+        derivatives moved to the MRP (``about_mrp`` of its summary; the point records its pivot).
 
     Raises
     ------
     ValueError
-        Unknown method, a run about another pivot, a non-finite derivative, or two runs with
+        Unknown method, a run about another pivot without ``about_mrp``, a non-finite derivative, or two runs with
         the same term at the same alpha.
     """
     if method not in METHODS:
         raise ValueError(f"method = {method!r}: allowed values are {list(METHODS)}")
     out: dict = {}
     for name, run in runs.items():
-        _check_pivot(run, name, mrp_x)
+        values, pivot = _about_mrp(run, name, mrp_x)
         st = run["settings"]
         for key, term in TERMS.items():
-            if key not in run:
+            if key not in values:
                 continue
-            v = float(run[key][method])
+            v = float(values[key][method])
             if not math.isfinite(v):
                 raise ValueError(f"{name}: {key} by {method} = {v!r}: not a finite number")
             a = float(run["alpha0_deg"])
@@ -113,7 +125,8 @@ def cfd_points(runs: dict, method: str = "fourier", mrp_x: float = 0.6) -> dict:
             pts.append({"alpha_deg": a, "value": v, "source": "rans", "method": method, "k": float(run["k"]),
                         "mode": run["mode"], "mach": st.get("mach"), "level": st.get("level"),
                         "amplitude_deg": st.get("amplitude_deg"), "periodic": bool(run.get("periodic")),
-                        "run": Path(str(name)).name})
+                        "run": Path(str(name)).name, "pivot_x": mrp_x if pivot is None else pivot,
+                        "rate_centre": "run" if pivot is None else "moved to the MRP (quasi-steady)"})
     for pts in out.values():
         pts.sort(key=lambda p: p["alpha_deg"])
     return out
