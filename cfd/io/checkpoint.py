@@ -10,7 +10,8 @@ CFL reduction of the inner iteration, its factors ``cfl_factor`` (they carry ove
 to step, so a resumed run needs them to repeat the uninterrupted one).
 
 :func:`resume` refuses a checkpoint whose time step, BDF order or motion differ from the
-solver's, naming the field.
+solver's, naming the field; :func:`branch` starts another run from a checkpoint with its own
+time step and inner settings (the same motion).
 """
 from __future__ import annotations
 
@@ -68,6 +69,22 @@ def resume(solver, path):
         raise ValueError(f"checkpoint {path}: dt = {c['dt']!r}, the run has unsteady.dt = {solver.ctl.dt!r}")
     if c["order"] != solver.ctl.order:
         raise ValueError(f"checkpoint {path}: order = {c['order']}, the run has unsteady.order = {solver.ctl.order}")
+    return _load(solver, c, path, c["dt"])
+
+
+def branch(solver, path):
+    """Start ``solver`` from another run's checkpoint (its W^n, W^{n-1}, time, step, records and
+    per-cell CFL factors) with the solver's own time step and inner settings: a branched run.
+
+    The motion must be the checkpoint's.  With another time step the first step is a
+    variable-step BDF2 step over the checkpoint's last step (:func:`cfd.motion.grid.bdf_weights`);
+    with the same settings the branched run repeats the parent's continuation to round-off.
+    """
+    c = read_checkpoint(path)
+    return _load(solver, c, path, c["dt"])
+
+
+def _load(solver, c, path, dt_old):
     ms = json.loads(json.dumps(_motion_state(solver)))
     if c["motion"] != ms:
         raise ValueError(f"checkpoint {path}: motion {c['motion']} differs from the run's motion {ms}")
@@ -83,7 +100,7 @@ def resume(solver, path):
                                  f"{(s.nvar,) + tuple(s.cell_shapes[b])}")
             s.interior(W, b)[...] = w
         return W
-    solver.initialise(pad(c["Wn"]), c["time"], c["step"], None if c["Wo"] is None else pad(c["Wo"]))
+    solver.initialise(pad(c["Wn"]), c["time"], c["step"], None if c["Wo"] is None else pad(c["Wo"]), dt_old)
     solver.records = list(c["records"])
     cf = solver.inner.cfl_factor
     if cf is not None and c["cfl_factor"] is not None:

@@ -12,7 +12,9 @@ whose volume is computed by the same divergence formula as the cells,
 outward faces of every cell to round-off).  With the physical-time scheme
 
 - BDF1 (first step):  ``vg_f = dV_f(n, n+1) / dt``,
-- BDF2:               ``vg_f = (3/2 dV_f(n, n+1) - 1/2 dV_f(n-1, n)) / dt``,
+- BDF2:               ``vg_f = (3/2 dV_f(n, n+1) - 1/2 dV_f(n-1, n)) / dt``
+  (after a step of another size ``(a_{n+1} dV_f(n, n+1) - a_{n-1} dV_f(n-1, n)) / dt`` with the
+  variable-step weights of :func:`bdf_weights`),
 
 the discrete geometric conservation law ``(3 V^{n+1} - 4 V^n + V^{n-1}) / (2 dt) =
 sum_f vg_f`` (resp. ``(V^{n+1} - V^n) / dt``) holds exactly, so a uniform flow stays a
@@ -39,6 +41,31 @@ from ..grid.metrics import cell_centres, cell_volumes, face_vectors
 
 BDF = {1: (1.0, -1.0, 0.0), 2: (1.5, -2.0, 0.5)}
 """Weights (a_{n+1}, a_n, a_{n-1}) of ``dU/dt ~ (a_{n+1} U^{n+1} + a_n U^n + a_{n-1} U^{n-1}) / dt``."""
+
+
+def bdf_weights(order, ratio=1.0):
+    """BDF weights ``(a_{n+1}, a_n, a_{n-1})`` of a step ``dt`` after a step ``dt_old = dt / ratio``.
+
+    ``dU/dt(t^{n+1}) ~ (a_{n+1} U^{n+1} + a_n U^n + a_{n-1} U^{n-1}) / dt`` with, for BDF2, the
+    derivative at t^{n+1} of the quadratic through the three points (exact for quadratics):
+
+        a_{n+1} = (1 + 2 w) / (1 + w),   a_n = -(1 + w),   a_{n-1} = w^2 / (1 + w),   w = dt / dt_old,
+
+    (3/2, -2, 1/2) for w = 1 (returned as :data:`BDF`'s numbers, bit for bit); BDF1 ignores the ratio.
+    The weights sum to 0, so ``a_{n+1} V^{n+1} + a_n V^n + a_{n-1} V^{n-1} = a_{n+1} (V^{n+1} - V^n)
+    - a_{n-1} (V^n - V^{n-1})``: the GCL grid fluxes below use the same two weights.
+
+    References
+    ----------
+    E. Hairer, S. P. Norsett, G. Wanner, Solving Ordinary Differential Equations I, 2nd ed.,
+    1993, Sec. III.5 (variable step size BDF, Eq. 5.13-5.14).
+    """
+    w = float(ratio)
+    if order == 1 or w == 1.0:
+        return BDF[order]
+    if not w > 0:
+        raise ValueError(f"step ratio dt / dt_old = {w!r}: must be > 0")
+    return (1 + 2 * w) / (1 + w), -(1 + w), w * w / (1 + w)
 
 
 def swept_volumes(xa, xb):
@@ -107,7 +134,7 @@ class MovingGrid:
         p = self.pose(t)
         return x if p is None else [p.apply(a) for a in x]
 
-    def fluxes(self, times, dt, order):
+    def fluxes(self, times, dt, order, ratio=1.0):
         """Nodes at t^{n+1}, grid fluxes ``vg`` and face-centre velocities of one step.
 
         Parameters
@@ -115,7 +142,10 @@ class MovingGrid:
         times : tuple of floats
             (t^{n-1}, t^n, t^{n+1}) [L / V_inf] (t^{n-1} unused for ``order`` 1).
         dt : float
-            Physical time step.
+            Physical time step ``t^{n+1} - t^n``.
+        ratio : float
+            ``dt / (t^n - t^{n-1})``: BDF2 after a step of another size (variable-step weights,
+            :func:`bdf_weights`); 1 = constant step.
         order : {1, 2}
             BDF order of the step.
 
@@ -125,14 +155,17 @@ class MovingGrid:
         vg : list (per block) of 3 face arrays [L^3 / T]
         uf : list (per block) of 3 arrays (3, faces...) [V_inf]
         """
-        a1, a0, am = BDF[order]
+        a1, a0, am = bdf_weights(order, ratio)
         xm, xn, x1 = (self.nodes(t) for t in times) if order == 2 else (None, *(self.nodes(t) for t in times[1:]))
         vg, uf = [], []
         for b in range(len(self.x0)):
             s1 = swept_volumes(xn[b], x1[b])
             if order == 2:
                 s0 = swept_volumes(xm[b], xn[b])
-                vg.append([(1.5 * a - 0.5 * c) / dt for a, c in zip(s1, s0)])
+                if (a1, am) == (1.5, 0.5):
+                    vg.append([(1.5 * a - 0.5 * c) / dt for a, c in zip(s1, s0)])
+                else:
+                    vg.append([(a1 * a - am * c) / dt for a, c in zip(s1, s0)])
             else:
                 vg.append([a / dt for a in s1])
             fc = [face_vectors(x)[1] for x in ((xm[b],) if order == 2 else ()) + (xn[b], x1[b])]

@@ -5,7 +5,10 @@ Each physical step n -> n+1 solves, for U = U^{n+1},
     R*(U) = (a1 V^{n+1} U + a0 V^n U^n + am V^{n-1} U^{n-1}) / dt + R(U) = 0,
 
 with BDF2 weights (a1, a0, am) = (3/2, -2, 1/2); the first step (no U^{n-1}) is BDF1,
-(1, -1, 0): a documented, first-order start whose error is one local O(dt^2) step.
+(1, -1, 0): a documented, first-order start whose error is one local O(dt^2) step.  A step
+after one of another size (a run branched from another's checkpoint with a new time step,
+``initialise(..., dt_old=...)``) is a variable-step BDF2 step
+(:func:`cfd.motion.grid.bdf_weights`), second order like the others.
 R is the full spatial residual on the grid at t^{n+1} (its face grid fluxes from swept
 volumes, :mod:`cfd.motion.grid`, so the discrete GCL holds).  The pseudo-time iteration
 is the steady solver's (:class:`cfd.solver.steady.SteadySolver`): the same residual,
@@ -70,7 +73,7 @@ import numpy as np
 from ..fields import check_fields
 from ..fields import setting as _f
 from ..forces import Reference
-from ..motion.grid import BDF, volumes
+from ..motion.grid import bdf_weights, volumes
 from ..motion.loads import moving_coefficients
 from ..motion.settings import InnerIterationSettings, inner_settings
 from .steady import DivergenceError, History, SteadyControl, SteadySolver
@@ -197,6 +200,7 @@ class DualTimeSolver:
         self.W_old = None        # W^{n-1} (None before the first step)
         self.time = 0.0
         self.step = 0
+        self.dt_old = None       # t^n - t^{n-1} (None: control.dt)
         self.records = []        # dict per completed step
         self.last_inner = None   # History of the last step's inner iterations
         self._renew = True       # fresh linear-solver factors at the next step (start, resume, checkpoint)
@@ -210,13 +214,17 @@ class DualTimeSolver:
         zero = [[np.zeros(m.S[d].shape[1:]) for d in range(3)] for m in self.sys.metrics]
         self.sys.move(nodes, zero)
 
-    def initialise(self, W, time=0.0, step=0, W_old=None):
+    def initialise(self, W, time=0.0, step=0, W_old=None, dt_old=None):
         """Start from padded primitive states W (e.g. a converged steady solution on the
-        grid at its pose of ``time``); ``W_old`` the state of the previous step (resume).
+        grid at its pose of ``time``); ``W_old`` the state of the previous step (resume) and
+        ``dt_old`` that step's size (None: ``control.dt``; another value, e.g. a run branched
+        with a new time step, makes the next step a variable-step BDF2 step,
+        :func:`cfd.motion.grid.bdf_weights`).
         """
         self.W = [w.copy() for w in W]
         self.W_old = None if W_old is None else [w.copy() for w in W_old]
         self.time, self.step = float(time), int(step)
+        self.dt_old = None if dt_old is None or dt_old == self.ctl.dt else float(dt_old)
         self.sys.fill_ghosts(self.W)
         self._renew = True
         return self
@@ -230,13 +238,14 @@ class DualTimeSolver:
         """One physical step; returns its record (dict)."""
         s, c = self.sys, self.ctl
         order = 1 if self.W_old is None else c.order
-        a1, a0, am = BDF[order]
         dt = c.dt
+        dt_old = dt if self.dt_old is None else self.dt_old
+        a1, a0, am = bdf_weights(order, dt / dt_old)
         t1 = self.time + dt
-        times = (self.time - dt, self.time, t1)
+        times = (self.time - dt_old, self.time, t1)
         pose = None
         if self.moving is not None:
-            nodes, vg, uf = self.moving.fluxes(times, dt, order)
+            nodes, vg, uf = self.moving.fluxes(times, dt, order, dt / dt_old)
             s.move(nodes, vg, uf)
             pose = self.moving.pose(t1)
         V1, Vn = self._volumes(t1), self._volumes(self.time)
@@ -280,7 +289,7 @@ class DualTimeSolver:
         if len(h.forces) > 1:
             fc = max(abs(h.forces[-1][k] - h.forces[-2][k]) for k in ("CL", "CD", "Cm"))
         self.W_old, self.W = self.W, inn.W
-        self.time, self.step = t1, self.step + 1
+        self.time, self.step, self.dt_old = t1, self.step + 1, None
         rec = {"step": self.step, "time": t1, "inner_iterations": res.iterations, "inner_drop": drops[-1],
                "force_change": fc, "inner_converged": bool(res.converged), "wall_time": time.perf_counter() - t0,
                "cpu_time": time.process_time() - c0, "factorisations": inn.op.stats["factorisations"] - nfac,

@@ -129,3 +129,43 @@ def test_face_velocity_fluxes_violate_the_gcl():
     U = s.conservative(d.W)
     R = s.to_vector(s.residual(d.W)) + (a1 * V[2] + a0 * V[1] + am * V[0])[:, None] * U / 0.1
     assert np.abs(R).max() / scale > 1e3 * TOL
+
+
+def test_uniform_flow_stays_uniform_across_a_change_of_time_step():
+    """GCL with the variable-step BDF2 weights (a run branched with a new time step,
+    :func:`cfd.motion.grid.bdf_weights`): 5 steps of 0.1, then 5 of 0.05 (the first of them a
+    variable-step BDF2 step over the last step of 0.1), deforming grid; same tolerance.
+    """
+    import dataclasses
+    s, d, w, scale = _setup("deforming")
+    for n in range(10):
+        if n == 5:
+            d.ctl = dataclasses.replace(d.ctl, dt=0.05)
+            d.dt_old = 0.1
+        d.advance()
+        Rv, _ = d.inner._evaluate()
+        err = np.abs(Rv).max() / scale
+        dev = max(np.abs(np.asarray(s.interior(d.W, b)) - w[:, None, None, None]).max() for b in range(2))
+        assert err < TOL and dev < TOL, (n, err, dev)
+    assert d.time == pytest.approx(0.75, abs=1e-12)
+
+
+def test_variable_step_bdf2_is_exact_for_quadratics():
+    """Hairer, Norsett & Wanner (1993) Sec. III.5: the weights differentiate the interpolating
+    quadratic, so u = 1 + 2 t + 3 t^2 gives u'(t^{n+1}) to round-off for any step ratio; the
+    constant-step weights applied after a change of step do not (the control).
+    """
+    from cfd.motion.grid import BDF, bdf_weights
+
+    def u(t):
+        return 1 + 2 * t + 3 * t ** 2
+    for w in (0.5, 1.0, 2.0, 0.37):
+        dt_old, dt = 0.1, 0.1 * w
+        tm, tn = 1.0, 1.0 + dt_old
+        t1 = tn + dt
+        a1, a0, am = bdf_weights(2, w)
+        assert (a1 * u(t1) + a0 * u(tn) + am * u(tm)) / dt == pytest.approx(2 + 6 * t1, abs=1e-12)
+        if w != 1.0:
+            b1, b0, bm = BDF[2]
+            assert abs((b1 * u(t1) + b0 * u(tn) + bm * u(tm)) / dt - (2 + 6 * t1)) > 1e-3
+    assert bdf_weights(2, 1.0) == BDF[2] and bdf_weights(1, 3.0) == BDF[1]
