@@ -5,7 +5,7 @@ r"""``saccon-fdm cfd oscillate``: one SACCON forced oscillation by time-accurate
     saccon-fdm cfd oscillate --mode pitch|roll|yaw --alpha0 DEG --amplitude DEG (--frequency HZ | --k K) \
         --mach M [--pivot X] [--cg X] [--level coarse] [--periods N] [--steps-per-period N] \
         [--inner-iterations N] [--inner-residual-drop D] [--inner-force-tolerance F] [--inner-force-after-drop D] \
-        [--inner-refactor-every N] [--checkpoint-every N] --out DIR [--json]
+        [--inner-refactor-every N] [--checkpoint-every N] [--branch-from DIR] --out DIR [--json]
 
 Prints one line per physical step and, last, the summary (JSON with ``--json``): mode,
 alpha0_deg, k, periodic, periods, steps, wall_time_s and the combined derivatives by the
@@ -54,6 +54,9 @@ def oscillate_parser() -> argparse.ArgumentParser:
                         "step; default: the settings')")
     p.add_argument("--checkpoint-every", type=int, default=None,
                    help="steps between checkpoints (default: the settings'); a rerun must keep it")
+    p.add_argument("--branch-from", default=None, metavar="DIR",
+                   help="start from the checkpoint of run DIR at the end of a period (new steps per period or inner "
+                        "settings; --periods counts from DIR's start); a rerun continues the branched run")
     p.add_argument("--out", required=True, help="run directory (checkpoint, history.csv, derivatives.json)")
     p.add_argument("--json", action="store_true")
     return p
@@ -77,7 +80,8 @@ def oscillate(argv) -> int:
                                 cg_x=a.cg, config=a.config, level=a.level, periods=a.periods,
                                 steps_per_period=a.steps_per_period,
                                 **_given(a, "inner_iterations", "inner_residual_drop", "inner_force_tolerance",
-                                         "inner_force_after_drop", "inner_refactor_every", "checkpoint_every"))
+                                         "inner_force_after_drop", "inner_refactor_every", "branch_from",
+                                         "checkpoint_every"))
     except ValueError as e:
         print(f"saccon-fdm cfd oscillate: {e}", file=sys.stderr)
         return 2

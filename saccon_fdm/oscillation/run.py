@@ -7,7 +7,9 @@ span, ``roll`` and ``yaw`` on the full span) by BDF2 dual time stepping
 (:class:`cfd.solver.dual_time.DualTimeSolver`), checkpointed in ``DIR/oscillation.npz`` (a
 rerun continues), the force history in ``DIR/history.csv`` and the derivatives of the last
 period by the three methods of :mod:`saccon_fdm.oscillation.derivatives` in
-``DIR/derivatives.json``.
+``DIR/derivatives.json``.  A run may also start from another run's checkpoint at the end of a
+period with new steps per period or inner settings (``branch_from``,
+:mod:`saccon_fdm.oscillation.branch`).
 
 Units: the SACCON grids are in metres and the solver's velocity unit is V_inf, so the time
 unit is 1 m / V_inf; ``k = omega l_ref / (2 V_inf)`` with l_ref = c_ref (pitch) or b_ref
@@ -69,6 +71,8 @@ class OscillationSettings(InnerIterationSettings):
     steps_per_period: int = setting(64, lo=8, integer=True)
     temperature_k: float = setting(288.15, lo=100.0, hi=400.0)
     steady_iterations: int = setting(400, lo=0, integer=True, doc="cap of the steady start's iterations")
+    branch_from: str = setting("", doc="run directory (or checkpoint) whose checkpoint at the end of a period this "
+                                       "run starts from (saccon_fdm.oscillation.branch); '' = the steady start")
     checkpoint_every: int = setting(1, lo=1, integer=True,
                                     doc="physical steps between checkpoints (with inner_refactor_every > 0 the "
                                         "factors are renewed after each; a resumed run must keep the value)")
@@ -217,10 +221,12 @@ def _check_resume_settings(path, settings: OscillationSettings):
 def run_oscillation(settings: OscillationSettings, out_dir, callback=None) -> dict:
     """Run (or continue) one forced oscillation; returns the summary (also ``derivatives.json``)."""
     from cfd.io import restart as rst
-    from cfd.io.checkpoint import resume
+    from cfd.io.checkpoint import branch, resume
     from cfd.motion.grid import MovingGrid
     from cfd.solver.dual_time import DualTimeSolver, UnsteadyControl
     from cfd.unsteady.history import read_history, write_history
+
+    from .branch import branch_point
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -229,7 +235,11 @@ def run_oscillation(settings: OscillationSettings, out_dir, callback=None) -> di
     system = steady.sys
     ref = steady.ref.__class__(steady.ref.area, steady.ref.length, steady.ref.span, tuple(motion.pivot))
     n = settings.steps_per_period
-    ctl = UnsteadyControl.from_settings(settings, motion.period / n, settings.periods * n)
+    start, steps = None, settings.periods * n
+    if settings.branch_from:
+        start, step_b, periods_b = branch_point(settings, out, motion.period)
+        steps = step_b + (settings.periods - periods_b) * n
+    ctl = UnsteadyControl.from_settings(settings, motion.period / n, steps)
     inner = inner_control()
     solver = DualTimeSolver(system, ctl, ref, steady.alpha, steady.beta, MovingGrid(steady.grid.grid, motion), inner,
                            forces_hooks=steady.forces_hooks)
@@ -238,6 +248,9 @@ def run_oscillation(settings: OscillationSettings, out_dir, callback=None) -> di
     if ck.exists():
         _check_resume_settings(ck, settings)
         resume(solver, ck)
+    elif start is not None:
+        system.frozen_limiter = None
+        branch(solver, start)
     else:
         if sr.exists():
             W = system.new_state()
