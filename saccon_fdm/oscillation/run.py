@@ -7,9 +7,10 @@ span, ``roll`` and ``yaw`` on the full span) by BDF2 dual time stepping
 (:class:`cfd.solver.dual_time.DualTimeSolver`), checkpointed in ``DIR/oscillation.npz`` (a
 rerun continues), the force history in ``DIR/history.csv`` and the derivatives of the last
 period by the three methods of :mod:`saccon_fdm.oscillation.derivatives` in
-``DIR/derivatives.json``.  A run may also start from another run's checkpoint at the end of a
-period with new steps per period or inner settings (``branch_from``,
-:mod:`saccon_fdm.oscillation.branch`).
+``DIR/derivatives.json``.  At the end of every period from the second on (before the last) the
+checkpoint is also kept as ``DIR/oscillation_periodP.npz``, the branch points of independence
+studies: a run may start from another run's checkpoint at the end of a period with new steps
+per period or inner settings (``branch_from``, :mod:`saccon_fdm.oscillation.branch`).
 
 Units: the SACCON grids are in metres and the solver's velocity unit is V_inf, so the time
 unit is 1 m / V_inf; ``k = omega l_ref / (2 V_inf)`` with l_ref = c_ref (pitch) or b_ref
@@ -221,7 +222,7 @@ def _check_resume_settings(path, settings: OscillationSettings):
 def run_oscillation(settings: OscillationSettings, out_dir, callback=None) -> dict:
     """Run (or continue) one forced oscillation; returns the summary (also ``derivatives.json``)."""
     from cfd.io import restart as rst
-    from cfd.io.checkpoint import branch, resume
+    from cfd.io.checkpoint import branch, resume, write_checkpoint
     from cfd.motion.grid import MovingGrid
     from cfd.solver.dual_time import DualTimeSolver, UnsteadyControl
     from cfd.unsteady.history import read_history, write_history
@@ -261,8 +262,13 @@ def run_oscillation(settings: OscillationSettings, out_dir, callback=None) -> di
             rst.write_restart(sr, system, W, prov, steady.history.iteration[-1], steady.cfl, steady.history)
         system.frozen_limiter = None             # the limiter follows the flow in time
         solver.initialise(W)
+    def step_done(solver, rec):
+        p = solver.step // n
+        if solver.step % n == 0 and 2 <= p < settings.periods:      # a branch point (the first period is transient)
+            write_checkpoint(out / f"oscillation_period{p}.npz", solver, prov)
+        return callback is not None and callback(solver, rec)
     try:
-        solver.run(callback=callback, checkpoint=ck, checkpoint_every=settings.checkpoint_every, provenance=prov)
+        solver.run(callback=step_done, checkpoint=ck, checkpoint_every=settings.checkpoint_every, provenance=prov)
     finally:
         if solver.records:
             write_history(out / "history.csv", solver.records, prov)

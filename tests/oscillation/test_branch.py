@@ -1,6 +1,7 @@
 """A forced oscillation branched from another run's checkpoint (saccon_fdm.oscillation.branch).
 
-Reference: the parent run continued (resumed) over the same period.  Branched with the parent's
+Reference: the parent run's own third period (the branch starts from the checkpoint it kept at
+the end of its second, ``oscillation_period2.npz``).  Branched with the parent's
 settings, the branched run's force history must repeat it to round-off (CL, CD, Cm of every
 step within 1e-12: the same steps from the same state, factors renewed at the start in both).
 Branched with twice the steps per period, its first step is a variable-step BDF2 step (the GCL
@@ -24,7 +25,7 @@ from saccon_fdm.oscillation.run import OscillationSettings, run_oscillation
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "unsteady" / "saccon_tiny_sle_a0_steady.npz"
 CASE = OscillationSettings(mode="pitch", alpha0_deg=0.0, amplitude_deg=2.0, k=0.05, mach=0.1743, level="tiny",
-                           periods=2, steps_per_period=8, inner_iterations=2)
+                           periods=3, steps_per_period=8, inner_iterations=2)
 
 
 @pytest.fixture(scope="module")
@@ -33,11 +34,10 @@ def runs(tmp_path_factory):
     parent = root / "parent"
     parent.mkdir()
     shutil.copy(DATA, parent / "steady_restart.npz")
-    run_oscillation(CASE, parent)                                        # 2 periods: checkpoint at step 16
-    same = run_oscillation(dataclasses.replace(CASE, periods=3, branch_from=str(parent)), root / "same")
-    fine = run_oscillation(dataclasses.replace(CASE, periods=3, steps_per_period=16, branch_from=str(parent)),
-                           root / "fine")
-    cont = run_oscillation(dataclasses.replace(CASE, periods=3), parent)   # the parent continued to 3 periods
+    cont = run_oscillation(CASE, parent)                  # 3 periods; the checkpoint of step 16 kept as period 2
+    p2 = str(parent / "oscillation_period2.npz")
+    same = run_oscillation(dataclasses.replace(CASE, branch_from=p2), root / "same")
+    fine = run_oscillation(dataclasses.replace(CASE, steps_per_period=16, branch_from=p2), root / "fine")
     return root, same, fine, cont
 
 
