@@ -328,13 +328,15 @@ def _compare(argv) -> int:
     return 0
 
 
-_USAGE = ("usage: saccon-fdm cfd {sample,polar,import-polar,fields,compare,oscillate,run,quality} ...\n\n"
+_USAGE = ("usage: saccon-fdm cfd {sample,polar,import-polar,fields,compare,oscillate,oscillate-plot,run,\n"
+          "                        quality} ...\n\n"
           "  sample         one steady RANS sample (saccon-fdm cfd sample -h)\n"
           "  polar          steady RANS polar of the SACCON over alpha (saccon-fdm cfd polar -h)\n"
           "  import-polar   put a polar CSV into a sample store\n"
           "  fields         surface-Cp and x-vorticity pictures of a polar restart file\n"
           "  compare        polar CSVs beside the thesis numbers and the low-fidelity tables\n"
           "  oscillate      forced oscillation by time-accurate RANS, dynamic derivatives\n"
+          "  oscillate-plot hysteresis loops and derivative figures of finished oscillation runs\n"
           "  run, quality   the solver's own command line (cfd run CASE.toml; cfd -h)\n")
 
 def _oscillate(argv) -> int:
@@ -342,8 +344,14 @@ def _oscillate(argv) -> int:
     return oscillate(argv)
 
 
+def _oscillate_plot(argv) -> int:
+    from saccon_fdm.cli.oscillate_cmd import oscillate_plot
+    return oscillate_plot(argv)
+
+
 LOCAL_COMMANDS = {"sample": _sample, "import-polar": _import_polar, "polar": _polar, "fields": _fields,
-                  "compare": _compare, "oscillate": _oscillate}
+                  "compare": _compare, "oscillate": _oscillate,
+                  "oscillate-plot": _oscillate_plot}
 """Subcommands of ``saccon-fdm cfd`` handled in this package; the others go to ``cfd``."""
 
 

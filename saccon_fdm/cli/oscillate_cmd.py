@@ -15,9 +15,14 @@ from its checkpoint.  Exit status 0 periodic, 1 not periodic, 2 bad input, 3 div
 from __future__ import annotations
 
 import argparse
+import json
 import sys
+from pathlib import Path
 
-__all__ = ["oscillate_parser", "oscillate"]
+__all__ = ["oscillate_parser", "oscillate", "oscillate_plot"]
+
+STORE = "campaigns/sle_coarse_rans.sqlite"
+"""The repository's coarse steady RANS campaign store (the steady polar of the loop figures)."""
 
 
 def oscillate_parser() -> argparse.ArgumentParser:
@@ -57,7 +62,10 @@ def oscillate_parser() -> argparse.ArgumentParser:
     p.add_argument("--branch-from", default=None, metavar="DIR",
                    help="start from the checkpoint of run DIR at the end of a period (new steps per period or inner "
                         "settings; --periods counts from DIR's start); a rerun continues the branched run")
-    p.add_argument("--out", required=True, help="run directory (checkpoint, history.csv, derivatives.json)")
+    p.add_argument("--store", default=STORE,
+                   help=f"campaign store of the steady polar drawn over the loops (default {STORE}; read-only)")
+    p.add_argument("--out", required=True, help="run directory (checkpoint, history.csv, derivatives.json, "
+                                                "loops.png, derivatives.png)")
     p.add_argument("--json", action="store_true")
     return p
 
@@ -98,6 +106,40 @@ def oscillate(argv) -> int:
     except DivergenceError as e:
         print(f"diverged: {e}; the checkpoint in {a.out} keeps the last good step", file=sys.stderr)
         return 3
-    text = "\n".join(f"{k}: {v}" for k, v in out.items() if k != "settings")
+    from saccon_fdm.plots.oscillation import plot_run
+    figures = plot_run(a.out, a.store)
+    text = "\n".join([f"{k}: {v}" for k, v in out.items() if k != "settings"] + [f"figure: {f}" for f in figures])
     emit(out, a.json, text)
     return 0 if out["periodic"] else 1
+
+
+def oscillate_plot(argv) -> int:
+    """``saccon-fdm cfd oscillate-plot DIR [DIR ...] [--store STORE] [--about mrp|cg|pivot] [--out DIR]``:
+    redraw the figures of finished oscillation run directories (each one's loops into ``--out`` or
+    the run directory; with several runs, their derivatives against alpha0 into ``--out``).
+    """
+    from saccon_fdm.plots.oscillation import plot_derivatives, plot_loops, steady_polar
+
+    p = argparse.ArgumentParser(prog="saccon-fdm cfd oscillate-plot",
+                                description="hysteresis loops and derivative figures of finished oscillation runs")
+    p.add_argument("runs", nargs="+", help="run directories ('saccon-fdm cfd oscillate --out DIR')")
+    p.add_argument("--store", default=STORE, help=f"campaign store of the steady polar (default {STORE})")
+    p.add_argument("--about", default="mrp", choices=("mrp", "cg", "pivot"),
+                   help="rotation centre and moment point of the derivative figure (default mrp)")
+    p.add_argument("--out", default=None, help="directory of the figures (default: each run directory)")
+    a = p.parse_args(argv)
+    missing = [d for d in a.runs if not (Path(d) / "derivatives.json").is_file()]
+    if missing:
+        print(f"saccon-fdm cfd oscillate-plot: runs = {missing}: no derivatives.json (not a finished run)",
+              file=sys.stderr)
+        return 2
+    for d in a.runs:
+        summ = json.loads((Path(d) / "derivatives.json").read_text())
+        polar = steady_polar(a.store, summ["settings"]["mach"], summ["settings"].get("config", "sle"))
+        out = Path(a.out) if a.out else Path(d)
+        out.mkdir(parents=True, exist_ok=True)
+        name = "loops.png" if a.out is None or len(a.runs) == 1 else f"loops_{Path(d).name}.png"
+        print(f"figure: {plot_loops(d, out / name, polar)}")
+    out = Path(a.out) if a.out else Path(a.runs[0])
+    print(f"figure: {plot_derivatives(a.runs, out / 'derivatives.png', a.about)}")
+    return 0
