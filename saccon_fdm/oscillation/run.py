@@ -227,7 +227,7 @@ def run_oscillation(settings: OscillationSettings, out_dir, callback=None) -> di
     from cfd.solver.dual_time import DualTimeSolver, UnsteadyControl
     from cfd.unsteady.history import read_history, write_history
 
-    from .branch import branch_point
+    from .branch import START, branch_point
 
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -237,7 +237,7 @@ def run_oscillation(settings: OscillationSettings, out_dir, callback=None) -> di
     ref = steady.ref.__class__(steady.ref.area, steady.ref.length, steady.ref.span, tuple(motion.pivot))
     n = settings.steps_per_period
     start, steps = None, settings.periods * n
-    if settings.branch_from:
+    if settings.branch_from or (out / START).exists():      # a branched run (a rerun may omit --branch-from)
         start, step_b, periods_b = branch_point(settings, out, motion.period)
         steps = step_b + (settings.periods - periods_b) * n
     ctl = UnsteadyControl.from_settings(settings, motion.period / n, steps)

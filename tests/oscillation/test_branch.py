@@ -50,6 +50,8 @@ def test_branch_with_the_parents_settings_repeats_the_parent(runs):
     assert same["Cmq_bar"] == cont["Cmq_bar"] or all(
         abs(same["Cmq_bar"][m] - cont["Cmq_bar"][m]) < 1e-9 for m in cont["Cmq_bar"])
     assert (root / "same" / START).exists() and same["steps"] == 24
+    again = run_oscillation(dataclasses.replace(CASE, steps_per_period=16), root / "fine")   # rerun, no branch_from
+    assert again["steps"] == 32
 
 
 def test_branch_with_a_new_time_step(runs):
