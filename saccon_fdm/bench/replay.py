@@ -1,8 +1,8 @@
 """Benchmark: cost per physical step of a manoeuvre replay (``saccon-fdm bench replay``).
 
-Sets up the replay of a written plan (default the committed pull-up plan,
-``replays/pull-up/plan``) with the thesis's time-step rule (at most 1 deg of attitude change per
-step) on the chosen grid level, runs a partly converged steady start of ``steady_iterations``
+Sets up the replay of a written plan (default the committed pull-up plan on the embedded tables,
+``replays/pull-up/plan_embedded``) with the thesis's time-step rule (at most 1 deg of attitude
+change per step) on the chosen grid level, runs a partly converged steady start of ``steady_iterations``
 iterations (the figure of interest is the cost per physical step, not the start), then ``steps``
 physical steps with ``inner_iterations`` as the cap, in a temporary folder, and reports per step the
 inner iterations, their residual drop and the wall time, and the mean.  The wall time of the whole

@@ -46,7 +46,7 @@ def _bench(args) -> int:
 
         if args.steps < 1:
             raise SystemExit(f"saccon-fdm bench: --steps = {args.steps}: must be >= 1")
-        plan = args.plan or repo_root() / "replays" / "pull-up" / "plan"
+        plan = args.plan or repo_root() / "replays" / "pull-up" / "plan_embedded"
         info = run_replay(plan, level=args.level, steps=args.steps, steady_iterations=min(args.max_iterations, 30))
         emit(info, args.json, fmt_replay(info))
         return 0

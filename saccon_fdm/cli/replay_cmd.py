@@ -43,6 +43,12 @@ def add_parser(sub) -> None:
     p.add_argument("--snapshot", type=float, action="append", default=[], help="plan time whose wall Cp is kept")
     p.add_argument("--steady-at", type=float, action="append", default=[],
                    help="plan time of a steady RANS sample (the fusion check; also a snapshot)")
+    p.add_argument("--keep-checkpoint-at", type=float, action="append", default=[],
+                   help="plan time whose last checkpoint at or before it is kept in OUT/checkpoints (freeze starts)")
+    p.add_argument("--from-replay", default="",
+                   help="freeze run: the main replay's folder (starts from its latest checkpoint before --freeze-at)")
+    p.add_argument("--dry-run", action="store_true",
+                   help="print the set-up (span, steps, time step, estimated CPU cost) and stop")
     p.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_replay)
@@ -101,8 +107,18 @@ def _replay(args) -> int:
                        **({} if args.inner_iterations is None else {"inner_iterations": args.inner_iterations}),
                        steady_iterations=args.steady_iterations, checkpoint_every=args.checkpoint_every,
                        reynolds=args.reynolds, freeze_at_s=args.freeze_at, settle_s=args.settle,
-                       snapshots_s=tuple(sorted(set(args.snapshot) | set(args.steady_at))))
+                       snapshots_s=tuple(sorted(set(args.snapshot) | set(args.steady_at))),
+                       keep_checkpoints_s=tuple(sorted(set(args.keep_checkpoint_at))), freeze_from=args.from_replay)
     plan_dir = _plan_dir(args, tables)
+    if args.dry_run:
+        from saccon_fdm.replay.setup import replay_setup
+
+        i = replay_setup(build_replay(s, plan_dir, tables))
+        emit(i, args.json, f"{i['name']}: {i['span']} span (symmetric: {i['symmetric']}), {i['steps']} steps of dt "
+             f"{i['dt_cfd']:.4g} CFD units = {i['dt_s']:.4g} s ({i['attitude_step_deg']:.3f} deg per step), "
+             f"M {i['mach']:.4f}, CG {i['cg_x_model_m']:.4g} m; estimated {i['estimated_cpu_s'] / 3600:.1f} h CPU "
+             "on the coarse grid")
+        return 0
 
     def show(solver, rec):
         if not args.json:

@@ -10,7 +10,9 @@ converged steady solution on the grid posed at the initial state (written to
 (:class:`cfd.solver.dual_time.DualTimeSolver`), checkpointed every ``checkpoint_every`` steps
 in ``DIR/replay.npz``: a killed replay rerun with the same command continues from its last
 checkpoint and gives the same history as an uninterrupted one (every physical step is a
-deterministic function of the two previous states).
+deterministic function of the two previous states).  The checkpoints at chosen instants are kept
+(``keep_checkpoints_s``) and a freeze run starts from the main replay's latest checkpoint before
+its freeze instant (``freeze_from``; :mod:`saccon_fdm.replay.checkpoints`).
 
 Outputs in ``DIR``: ``history.csv`` (the solver's records: inner iterations, coefficients in
 the axes of the CFD frame, pose), ``replay.csv`` (:data:`REPLAY_COLUMNS`: full-scale time,
@@ -80,6 +82,13 @@ class ReplaySettings(InnerIterationSettings):
         Freeze the state at this plan time and continue ``settle_s`` seconds (the freeze run).
     settle_s : float
         Time after the freeze [s].
+    keep_checkpoints_s : tuple of float
+        Plan times [s]: the replay keeps, in ``DIR/checkpoints/step_NNNNN.npz``, the checkpoint of the
+        last step at or before each (the starts of later freeze runs).
+    freeze_from : str
+        Folder of the main replay (same plan, settings and time step): the freeze run starts from
+        the latest of its checkpoints (``replay.npz``, ``checkpoints/*.npz``) at or before the freeze
+        instant instead of recomputing the replay from the steady start; "" = from the steady start.
     snapshots_s : tuple of float
         Plan times whose wall Cp and flow state are kept.
     """
@@ -99,6 +108,8 @@ class ReplaySettings(InnerIterationSettings):
     freeze_at_s: float | None = setting(None, lo=0.0, doc="None: no freeze run")
     settle_s: float = setting(1.0, lo=0.0, doc="time after the freeze [s]")
     snapshots_s: tuple = field(default_factory=tuple)
+    keep_checkpoints_s: tuple = field(default_factory=tuple)
+    freeze_from: str = ""
 
     def __post_init__(self):
         check_fields(self, "ReplaySettings")
@@ -108,6 +119,12 @@ class ReplaySettings(InnerIterationSettings):
         if self.freeze_at_s is not None and not self.freeze_at_s >= self.start_s:
             raise SettingsError(f"ReplaySettings.freeze_at_s = {self.freeze_at_s!r}: must be >= start_s = "
                                 f"{self.start_s!r}")
+        if self.freeze_from and self.freeze_at_s is None:
+            raise SettingsError(f"ReplaySettings.freeze_from = {self.freeze_from!r}: only for a freeze run "
+                                "(give freeze_at_s)")
+        if any(not t >= self.start_s for t in self.keep_checkpoints_s):
+            raise SettingsError(f"ReplaySettings.keep_checkpoints_s = {self.keep_checkpoints_s!r}: every time "
+                                f"must be >= start_s = {self.start_s!r}")
 
 
 @dataclass
@@ -166,13 +183,11 @@ def build_replay(settings: ReplaySettings, plan_dir, tables=None, plan=None) -> 
     motion = replay_motion(rp, scale, s.kinematics, span == "half", (s.start_s, end))
     duration = scale.cfd_time(end - s.start_s)
     stop_s = end if freeze is None else freeze
-    dt, steps, wmax = time_step(motion, scale.cfd_time(stop_s - s.start_s) or duration, s.max_attitude_step_deg,
-                                min_steps=s.min_steps)
-    if freeze is not None:
-        if scale.cfd_time(freeze - s.start_s) == 0:
-            dt, steps = duration / s.min_steps, 0
-        motion = Frozen(motion, scale.cfd_time(freeze - s.start_s))
-        steps += int(math.ceil(scale.cfd_time(s.settle_s) / dt - 1e-9))
+    dt, steps, wmax = time_step(motion, duration, s.max_attitude_step_deg, min_steps=s.min_steps)
+    if freeze is not None:                      # the main replay's steps up to the freeze, then the settling
+        tau_f = scale.cfd_time(freeze - s.start_s)
+        motion = Frozen(motion, tau_f)
+        steps = int(math.ceil(tau_f / dt - 1e-9)) + int(math.ceil(scale.cfd_time(s.settle_s) / dt - 1e-9))
     half = span == "half"
     start = s.start_s
     t_ail = (lambda tau: 0.0) if half else \
@@ -275,6 +290,7 @@ def run_replay(settings: ReplaySettings, plan_dir, out_dir, tables=None, callbac
     from cfd.io.checkpoint import resume
     from cfd.unsteady.history import write_history
     from saccon_fdm.provenance import code_version
+    from saccon_fdm.replay.checkpoints import freeze_start, resume_frozen, run_keeping
     from saccon_fdm.replay.snapshots import write_snapshot
 
     out = Path(out_dir)
@@ -290,8 +306,13 @@ def run_replay(settings: ReplaySettings, plan_dir, out_dir, tables=None, callbac
     prov = json.dumps(info)
     ck = out / "replay.npz"
     steady_res = None
+    start_ck = None if ck.exists() or not settings.freeze_from else freeze_start(replay, settings.freeze_from)
     if ck.exists():
         resume(solver, ck)
+    elif start_ck is not None:
+        resume_frozen(solver, start_ck)
+        info["freeze_start_checkpoint"] = str(start_ck)
+        prov = json.dumps(info)
     else:
         W, steady_res = _steady_start(replay, out, prov)
         replay.steady.sys.frozen_limiter = None          # the limiter follows the flow in time
@@ -303,7 +324,7 @@ def run_replay(settings: ReplaySettings, plan_dir, out_dir, tables=None, callbac
         return callback is not None and callback(sol, rec)
 
     try:
-        solver.run(callback=step_done, checkpoint=ck, checkpoint_every=settings.checkpoint_every, provenance=prov)
+        run_keeping(replay, out, step_done, ck, prov)
     finally:
         if solver.records:
             write_history(out / "history.csv", solver.records, prov)

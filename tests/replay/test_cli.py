@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import pytest
@@ -26,6 +27,46 @@ def test_bad_settings_exit_2(tmp_path, capsys, extra, message):
 def test_missing_plan_exits_2(tmp_path, capsys):
     rc = main(["replay", "pull-up", "--plan", str(tmp_path / "none"), "--out", str(tmp_path), "--level", "tiny"])
     assert rc == 2 and "no such directory" in capsys.readouterr().err
+
+
+def test_freeze_from_without_a_freeze_exits_2(tmp_path, capsys):
+    rc = main(["replay", "pull-up", "--plan", str(PLAN), "--out", str(tmp_path), "--level", "tiny",
+               "--from-replay", str(tmp_path)])
+    assert rc == 2 and "freeze_from" in capsys.readouterr().err
+
+
+def test_dry_run_prints_the_set_up(tmp_path, capsys):
+    """The pull-up plan of tests/data: half span (symmetric), 82 steps of dt 1.731 by the 1 deg rule
+    (docs/replay.md, Time step), estimated cost = the stated per-step model (exact arithmetic).
+    """
+    from saccon_fdm.replay.setup import STEADY_CPU_S, STEP_CPU_S
+
+    rc = main(["replay", "pull-up", "--plan", str(PLAN), "--out", str(tmp_path), "--dry-run", "--json"])
+    assert rc == 0
+    i = json.loads(capsys.readouterr().out)
+    assert i["span"] == "half" and i["symmetric"] and i["steps"] == 82 and i["attitude_step_deg"] <= 1.0
+    assert i["dt_cfd"] == pytest.approx(1.731, abs=5e-4)
+    assert i["estimated_cpu_s"] == pytest.approx(STEADY_CPU_S + 82 * STEP_CPU_S, rel=1e-12)
+    assert not (tmp_path / "replay.npz").exists()
+
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+@pytest.mark.parametrize("name, span", [("pull-up", "half"), ("immelmann", "full"), ("turn-90", "full"),
+                                        ("lazy-eight-slow", "full"), ("lazy-eight-fast", "full")])
+def test_committed_replay_plans_pass_the_checks_and_auto_picks_the_span(name, span):
+    """The plans under replays/NAME/plan (on the fused RANS tables) pass the plan checks (aircraft,
+    tables, envelope on the spline) and ``span auto`` takes the half span only for the symmetric
+    pull-up (lateral tolerances of plan_input.SYMMETRY_TOLERANCES).
+    """
+    from saccon_fdm.cli.common import load_tables
+    from saccon_fdm.replay.run import ReplaySettings, build_replay
+
+    r = build_replay(ReplaySettings(name=name), REPO / "replays" / name / "plan",
+                     load_tables(str(REPO / "saccon_fdm" / "data" / "tables" / "sle_fused")))
+    assert r.span == span and r.symmetry["symmetric"] == (span == "half")
+    assert math.degrees(r.max_rate * r.dt) <= 1.0 + 1e-12
 
 
 @pytest.mark.slow

@@ -28,7 +28,7 @@ from saccon_fdm.replay.run import ReplaySettings, build_replay, run_replay
 
 PLAN = Path(__file__).resolve().parents[1] / "data" / "replay" / "pull_up"
 SETTINGS = ReplaySettings(level="tiny", end_s=1.0, min_steps=4, inner_iterations=2, steady_iterations=6,
-                          checkpoint_every=1, snapshots_s=(0.5,))
+                          checkpoint_every=1, snapshots_s=(0.5,), keep_checkpoints_s=(0.6,))
 
 
 @pytest.fixture(scope="module")
@@ -101,7 +101,7 @@ def test_freeze_run_holds_the_state_after_the_freeze(replay, uninterrupted, tmp_
     from saccon_fdm.replay.compare import freeze_split
 
     out_a, _ = uninterrupted
-    s = ReplaySettings(level="tiny", end_s=1.0, min_steps=2, inner_iterations=2, steady_iterations=6,
+    s = ReplaySettings(level="tiny", end_s=1.0, min_steps=4, inner_iterations=2, steady_iterations=6,
                        freeze_at_s=0.5, settle_s=0.5)
     shutil.copy(out_a / "steady_restart.npz", tmp_path / "steady_restart.npz")
     summary = run_replay(s, PLAN, tmp_path, replay=build_replay(s, PLAN, plan=replay.plan))
@@ -119,6 +119,41 @@ def test_freeze_run_holds_the_state_after_the_freeze(replay, uninterrupted, tmp_
     assert abs(h["alpha_deg"][0] - math.degrees(sp.value("alpha", h["t_s"][0]))) < 1e-3
     split = freeze_split(h["t_s"], h["CL"], 0.5, static=0.1, dynamic=0.1, steady=0.1, settled_window=0.25)
     assert np.isfinite(split["transient"]) and np.isfinite(split["settled"])
+
+
+def test_freeze_run_from_the_main_replays_checkpoint_repeats_the_one_from_the_steady_start(
+        replay, uninterrupted, tmp_path):
+    """The freeze run started from the main replay's kept checkpoint (step 2 at 0.5 s, the last at or
+    before 0.6 s) reproduces the freeze run recomputed from the steady start: every coefficient and
+    pose of every step within 1e-12 (round-off; each step is a deterministic function of the two
+    previous states, which the checkpoint carries), and its steps before the freeze are the main
+    replay's (1e-12).  A folder without a usable checkpoint (another time step) falls back to the
+    steady start.
+    """
+    out_a, _ = uninterrupted
+    assert (out_a / "checkpoints" / "step_00002.npz").exists()
+    s = ReplaySettings(level="tiny", end_s=1.0, min_steps=4, inner_iterations=2, steady_iterations=6,
+                       checkpoint_every=1, freeze_at_s=0.6, settle_s=0.4)
+    scratch, resumed = tmp_path / "scratch", tmp_path / "resumed"
+    scratch.mkdir()
+    shutil.copy(out_a / "steady_restart.npz", scratch / "steady_restart.npz")
+    a = run_replay(s, PLAN, scratch, replay=build_replay(s, PLAN, plan=replay.plan))
+    (out_a / "replay.npz").rename(out_a / "replay_end.npz")        # only the kept checkpoint is usable
+    try:
+        sf = ReplaySettings(**{**s.__dict__, "freeze_from": str(out_a)})
+        b = run_replay(sf, PLAN, resumed, replay=build_replay(sf, PLAN, plan=replay.plan))
+    finally:
+        (out_a / "replay_end.npz").rename(out_a / "replay.npz")
+    assert a["complete"] and b["complete"] and a["steps"] == b["steps"] == 5
+    assert b["freeze_start_checkpoint"].endswith("step_00002.npz") and not (resumed / "steady_restart.npz").exists()
+    ha, hb = read_history(scratch / "history.csv"), read_history(resumed / "history.csv")
+    main = read_history(out_a / "history.csv")
+    for k in ("CL", "CD", "Cm", "CX", "CZ", "theta_deg", "x", "z", "time"):
+        assert np.abs(ha[k] - hb[k]).max() <= 1e-12, k
+        assert np.abs(hb[k][:2] - main[k][:2]).max() <= 1e-12, k          # steps 1, 2 end before the freeze
+    other = ReplaySettings(**{**sf.__dict__, "min_steps": 8})
+    from saccon_fdm.replay.checkpoints import freeze_start
+    assert freeze_start(build_replay(other, PLAN, plan=replay.plan), out_a) is None
 
 
 def test_steady_sample_at_an_instant_and_delta_cp(replay, uninterrupted, tmp_path):
