@@ -23,6 +23,8 @@ from ..turbulence.base import BlockFields
 from ..turbulence.wall_distance import wall_distance
 from .faces import slab
 
+SLAB_CELLS = 16384  # cells per call of the model's evaluate (8k-34k measured alike, one 101k call 1.5x slower)
+
 
 class TurbulenceCoupling:
     """Turbulence fields and terms of one :class:`cfd.solver.system.FlowSystem`.
@@ -100,13 +102,10 @@ class TurbulenceCoupling:
             mu = gas.viscosity(gas.temperature(w[0], w[4]), xp)
             f = BlockFields(w[0], mu, w[5:], grads[b][0:3, :, 2:-2, 2:-2, 2:-2], G[:n], G[n], self.wall_d[b],
                             gas.reynolds)
-            t = self.model.evaluate(f)
             self.fields[b] = f
-            self.mu_t[b][inner] = t.mu_t
-            self.diffusivity[b][(slice(None), *inner)] = t.diffusivity
             self.gradients[b] = grads[b][4:4 + n]
-            self.source[b], self.jacobian[b], self.cell_diffusivity[b] = t.source, t.jacobian, t.cell_diffusivity
-            if t.cell_diffusivity is not None and self.laplacian[b] is None:
+            self._evaluate_slabs(b, f)
+            if self.cell_diffusivity[b] is not None and self.laplacian[b] is None:
                 self.laplacian[b] = xp.zeros((n,) + tuple(s.cell_shapes[b]))
         for bc in s.bcs:
             b = bc.patch.block
@@ -116,6 +115,36 @@ class TurbulenceCoupling:
                 self.diffusivity[b][bc.gi[layer]] = self.diffusivity[b][bc.ii[layer]]
         s.exchange([x[None] for x in self.mu_t])
         s.exchange(self.diffusivity)
+
+    def _evaluate_slabs(self, b, f):
+        """The model's terms on block ``b`` (fields ``f``), evaluated on slabs of whole
+        i-planes of about :data:`SLAB_CELLS` cells: the model's pointwise temporaries then
+        stay in the CPU cache (1.5x faster than one call on a 101 376-cell block, the same
+        numbers bit for bit: every term is a pointwise function of the cell's fields).
+        ``mu_t`` and the diffusivities go straight into the padded arrays; the sources,
+        their Jacobians and the cell diffusivities into new (n, nI, nJ, nK) arrays.
+        """
+        xp = self.system.xp
+        nI, nJ, nK = f.rho.shape
+        step = max(1, SLAB_CELLS // (nJ * nK))
+        mu_t = self.mu_t[b][2:-2, 2:-2, 2:-2]
+        D = self.diffusivity[b][:, 2:-2, 2:-2, 2:-2]
+        src = jac = E = None
+        for i0 in range(0, nI, step):
+            i = slice(i0, min(nI, i0 + step))
+            t = self.model.evaluate(BlockFields(f.rho[i], f.mu[i], f.phi[:, i], f.grad_u[:, :, i], f.grad_phi[:, :, i],
+                                                f.grad_rho[:, i], f.d[i], f.reynolds))
+            if src is None:
+                src, jac = xp.empty((t.source.shape[0],) + f.rho.shape), xp.empty((t.jacobian.shape[0],) + f.rho.shape)
+                if t.cell_diffusivity is not None:
+                    E = xp.empty((t.cell_diffusivity.shape[0],) + f.rho.shape)
+            mu_t[i] = t.mu_t
+            D[:, i] = t.diffusivity
+            src[:, i] = t.source
+            jac[:, i] = t.jacobian
+            if E is not None:
+                E[:, i] = t.cell_diffusivity
+        self.source[b], self.jacobian[b], self.cell_diffusivity[b] = src, jac, E
 
     def diffusion_flux(self, b, d, ch, Wd, lo, hi, ws):
         """Diffusive flux ``D_f / Re (grad phi)_f . S`` of the turbulence variables on a
@@ -140,32 +169,35 @@ class TurbulenceCoupling:
         fs = ch.ha.shape
         Gt = self.gradients[b][(slice(None), slice(None), *ch.w[1:])]
         Dt = self.diffusivity[b][ch.w]
-        gs = ws.get("turb_gs", (n, 3) + fs)
+        B = ws.buffers("turb_", fs)
+        gs = B("gs", n, 3)
         xp.add(Gt[(slice(None), *lo)], Gt[(slice(None), *hi)], out=gs)           # 2 avg
         # (grad phi)_f . S = (phi_R - phi_L) d.S/|d|^2 + avg . (S - d d.S/|d|^2): two-point part
         # plus the non-orthogonal correction, limited to a fraction of the first (Jasak 1996,
         # Sec. 3.3.1.3, OpenFOAM's "limited" Laplacian): across a skewed face next to a wall the
         # averaged cell gradients of omega (~1e12) would otherwise swamp the two-point flux
-        gS = ws.get("turb_gS", (n,) + fs)
+        gS = B("gS", n)
         einsum_into(xp, "vj...,j...->v...", gs, ch.S, gS)                        # 2 avg . S
-        gd = ws.get("turb_corr", (n,) + fs)
+        gd = B("corr", n)
         einsum_into(xp, "vj...,j...->v...", gs, ch.d, gd)                        # 2 avg . d
         gd *= ch.d_s
         gS -= gd                                                                 # 2 non-orthogonal part
-        t = ws.get("turb_t", (n,) + fs)
+        t = B("t", n)
         xp.subtract(Wd[hi][5:], Wd[lo][5:], out=t)
         t *= 2.0
         t *= ch.d_s                                                              # 2 two-point part
         lim = s.numerics.nonorthogonal_limit
         if lim is not None:
-            bound = ws.get("turb_lim", (n,) + fs)
+            bound = B("lim", n)
             xp.abs(t, out=bound)
             bound *= lim
-            xp.clip(gS, -bound, bound, out=gS)
+            xp.minimum(gS, bound, out=gS)                # clip(gS, -bound, bound): np.clip is 4x slower
+            xp.negative(bound, out=bound)
+            xp.maximum(gS, bound, out=gS)
         gS += t
         lap = self.laplacian[b]
         if lap is not None:
-            g = ws.get("turb_g", (n,) + fs)
+            g = B("g", n)
             xp.multiply(gS, 0.5 / re, out=g)
             Lc = lap[ch.r]
             if d == 0:
@@ -173,7 +205,7 @@ class TurbulenceCoupling:
             else:
                 Lc += g[slab(4, 1 + d, 1, None)]
                 Lc -= g[slab(4, 1 + d, 0, -1)]
-        Df = ws.get("turb_Df", (n,) + fs)
+        Df = B("Df", n)
         xp.add(Dt[lo], Dt[hi], out=Df)
         Df *= 0.25 / re
         gS *= Df
