@@ -22,7 +22,7 @@ from ..grid.block import FACES, face_axis, slab
 from ..grid.connectivity import face_slice
 from ..numerics.workspace import CHUNK_FACES
 
-__all__ = ["FaceChunk", "centre_vectors", "face_chunks", "ghost_centres", "mean_face_vectors", "slab"]
+__all__ = ["FaceChunk", "centre_vectors", "face_chunks", "face_pairs", "ghost_centres", "mean_face_vectors", "slab"]
 
 
 @dataclass
@@ -161,3 +161,37 @@ def face_chunks(metrics, cell_shapes, dvec=None, xp=np):
             per_dir.append(chunks)
         out.append(per_dir)
     return out
+
+
+def face_pairs(system, gpad, axes):
+    """Global cell indices either side of every interior face along ``axes``.
+
+    Parameters
+    ----------
+    system : FlowSystem
+        Its ``cell_shapes`` give the block sizes.
+    gpad : list of ndarray
+        Per block, the padded global cell index (nI+4, nJ+4, nK+4) int, -1 where no cell.
+    axes : iterable of int
+        Face directions (0 i, 1 j, 2 k).
+
+    Returns
+    -------
+    left, right : ndarray (nfaces,) int
+        The two cells of each face whose both sides are cells (ghost layers included, so
+        block interfaces appear once from each side).
+    """
+    rows, cols = [], []
+    for b, shp in enumerate(system.cell_shapes):
+        for d in axes:
+            n = shp[d]
+            other = [slice(2, -2)] * 3
+            other[d] = slice(None)
+            G = gpad[b][tuple(other)]
+            iL, iR = G[slab(3, d, 1, n + 2)], G[slab(3, d, 2, n + 3)]
+            m = (iL >= 0) & (iR >= 0)
+            rows.append(iL[m])
+            cols.append(iR[m])
+    if not rows:
+        return np.zeros(0, int), np.zeros(0, int)
+    return np.concatenate(rows), np.concatenate(cols)

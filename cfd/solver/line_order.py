@@ -27,26 +27,15 @@ from __future__ import annotations
 import numpy as np
 
 from .block_lines import LineFactors, LinePositions
-from .faces import slab
+from .faces import face_pairs
 
 __all__ = ["ordered_lines", "walk_lines", "ThomasLines"]
 
 
 def _axis_neighbours(system, gpad, axis):
     """(N, 2) line neighbours of every cell along ``axis`` (-1: none), or None where a cell has more than two."""
-    rows, cols = [], []
-    for b, shp in enumerate(system.cell_shapes):
-        n = shp[axis]
-        other = [slice(2, -2)] * 3
-        other[axis] = slice(None)
-        G = gpad[b][tuple(other)]
-        iL, iR = G[slab(3, axis, 1, n + 2)], G[slab(3, axis, 2, n + 3)]
-        m = (iL >= 0) & (iR >= 0)
-        rows.append(iL[m])
-        cols.append(iR[m])
     N = system.ncells
-    r = np.concatenate(rows)
-    c = np.concatenate(cols)
+    r, c = face_pairs(system, gpad, (axis,))
     pairs = np.unique(np.sort(np.stack([r, c], axis=1), axis=1), axis=0)      # each face once
     pairs = pairs[pairs[:, 0] != pairs[:, 1]]
     ends = np.concatenate([pairs[:, 0], pairs[:, 1]])

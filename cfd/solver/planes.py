@@ -69,27 +69,15 @@ import scipy.sparse as sp
 import scipy.sparse.csgraph as csgraph
 
 from ..numerics.lagged import factorise_symmetric
-from .faces import slab
+from .faces import face_pairs
 from .line_order import ThomasLines
 from .threads import thread_pool
 
 
 def _components(system, gpad, axes):
     """Connected components of the graph of the cell faces along ``axes`` (ncells,) int."""
-    rows, cols = [], []
-    for b, shp in enumerate(system.cell_shapes):
-        for d in axes:
-            n = shp[d]
-            other = [slice(2, -2)] * 3
-            other[d] = slice(None)
-            G = gpad[b][tuple(other)]
-            iL, iR = G[slab(3, d, 1, n + 2)], G[slab(3, d, 2, n + 3)]
-            m = (iL >= 0) & (iR >= 0)
-            rows.append(iL[m])
-            cols.append(iR[m])
     N = system.ncells
-    r = np.concatenate(rows) if rows else np.zeros(0, int)
-    c = np.concatenate(cols) if cols else np.zeros(0, int)
+    r, c = face_pairs(system, gpad, axes)
     g = sp.coo_matrix((np.ones(r.size), (r, c)), shape=(N, N))
     return csgraph.connected_components(g, directed=False)[1]
 

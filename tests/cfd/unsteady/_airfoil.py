@@ -2,9 +2,11 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from cfd.forces import Reference
 from cfd.grid.plot3d import read_plot3d
+from cfd.io.checkpoint import resume
 from cfd.motion import make_motion
 from cfd.motion.grid import MovingGrid
 from cfd.physics.gas import PerfectGas, freestream_primitive
@@ -70,3 +72,19 @@ def steady_start(system, alpha, tag=0.0):
         w[...] = v
     system.fill_ghosts(W)
     return W
+
+
+def resumed_after_ctrl_c(kw, checkpoint, steps, checkpoint_every, at_step=3):
+    """Run ``pitching(**kw)`` for ``steps`` steps, interrupted by Ctrl-C (KeyboardInterrupt)
+    after step ``at_step``, and return a fresh solver resumed from its ``checkpoint``.
+    """
+    d, _ = pitching(**kw)
+
+    def ctrl_c(solver, rec):
+        if solver.step == at_step:
+            raise KeyboardInterrupt
+    with pytest.raises(KeyboardInterrupt):
+        d.run(steps=steps, callback=ctrl_c, checkpoint=checkpoint, checkpoint_every=checkpoint_every)
+    resumed, _ = pitching(**kw)
+    resume(resumed, checkpoint)
+    return resumed

@@ -10,11 +10,8 @@ round-off, 1e-13 absolute, because both renew the factors after each checkpoint 
 Inviscid NACA 0012, 57x17, pitching 1 deg at k 0.5, 24 steps per period.
 """
 import numpy as np
-import pytest
 
-from cfd.io.checkpoint import resume
-
-from ._airfoil import pitching
+from ._airfoil import pitching, resumed_after_ctrl_c
 
 KW = dict(k=0.5, steps_per_period=24, inner_iterations=40, inner_residual_drop=1e-8, inner_force_tolerance=0.0,
           matrix_free=True)
@@ -40,16 +37,7 @@ def test_resume_with_reused_factors_is_exact(tmp_path):
     kw = {**KW, "inner_iterations": 4, "inner_refactor_every": 40}
     d, _ = pitching(**kw)
     full = _forces(d.run(steps=STEPS, checkpoint_every=2))
-    ck = tmp_path / "run.npz"
-    d2, _ = pitching(**kw)
-
-    def ctrl_c(solver, rec):
-        if solver.step == 3:
-            raise KeyboardInterrupt
-    with pytest.raises(KeyboardInterrupt):
-        d2.run(steps=STEPS, callback=ctrl_c, checkpoint=ck, checkpoint_every=2)
-    d3, _ = pitching(**kw)
-    resume(d3, ck)
+    d3 = resumed_after_ctrl_c(kw, tmp_path / "run.npz", STEPS, checkpoint_every=2)
     assert d3.step == 2
     d3.run(steps=STEPS - d3.step, checkpoint_every=2)
     assert np.abs(_forces(d3.records) - full).max() <= 1e-13

@@ -15,7 +15,7 @@ import pytest
 
 from cfd.io.checkpoint import read_checkpoint, resume
 
-from ._airfoil import pitching
+from ._airfoil import pitching, resumed_after_ctrl_c
 
 KW = dict(k=0.5, steps_per_period=24, inner_iterations=4, inner_residual_drop=1e-8, inner_force_tolerance=0.0,
           matrix_free=False)
@@ -30,17 +30,9 @@ def test_interrupted_run_continues_identically(tmp_path):
     d, _ = pitching(**KW)
     full = _forces(d.run(steps=STEPS))
     ck = tmp_path / "run.npz"
-    d2, _ = pitching(**KW)
-
-    def ctrl_c(solver, rec):
-        if solver.step == 3:
-            raise KeyboardInterrupt
-    with pytest.raises(KeyboardInterrupt):
-        d2.run(steps=STEPS, callback=ctrl_c, checkpoint=ck, checkpoint_every=1)
+    d3 = resumed_after_ctrl_c(KW, ck, STEPS, checkpoint_every=1)
     c = read_checkpoint(ck)
     assert c["step"] == 2 and c["Wo"] is not None           # the step-3 checkpoint was not reached
-    d3, _ = pitching(**KW)
-    resume(d3, ck)
     d3.run(steps=STEPS - d3.step)
     assert np.abs(_forces(d3.records) - full).max() <= 1e-13
 
